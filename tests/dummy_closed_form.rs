@@ -152,17 +152,26 @@ fn e3_e5_dummy_landing_slope_within_6_percent_of_mu() {
     assert!(e5.abs() < 6.0, "E5 dummy slope: {e5:.2} % (target 6 %)");
 }
 
-/// E6 and E7 on the default dummy: measured E6 +0.88 %, E7 worst +4.24 % (45°) at the shipped settings.
-/// The excess travel at 35–60° comes from the landing: there the head and feet contacts stick (tangential
-/// impulse below mu × normal; logged per segment), so the ground takes less horizontal impulse than
-/// mu·Δv_z and the rest goes into rotation. E6 also moves by ±1–2 % with the solver settings (a chaotic
-/// tumble): a single run per angle does not resolve it to 0.6 %.
+/// E7 on the default dummy, lying on its back with every segment resting on the ground (`pose.rs`):
+/// measured worst +2.82 % (50°), 5–20° within 0.5 %.
 #[test]
-#[ignore = "the default dummy misses E6 (+0.9 %, target 0.6 %) and E7 (4.2 %, target 3 %): see the issue-4 report"]
-fn e6_e7_dummy_launches() {
-    let (_, e6, w7) = e3_e7();
-    assert!(e6.abs() < 0.6, "E6 dummy slope: {e6:.3} % (target 0.6 %)");
+fn e7_dummy_total_travel_within_3_percent_of_eq_48() {
+    let (_, _, w7) = e3_e7();
     assert!(w7 < 3.0, "E7 dummy: worst {w7:.2} % (target 3 %)");
+}
+
+/// E6 on the default dummy: measured +1.85 % at the shipped settings (target 0.6 %). The travel's excess
+/// grows with the landing angle (+0.3–0.5 % at 5–20°, +1.2–2.8 % at 25–55°): at steeper landings the head
+/// (a ball) and the heels are spun by friction until their contacts stick, so the ground takes less
+/// horizontal impulse than mu·Δv_z (Δv_x / Δv_z = 0.535 at 45° against mu = 0.6) and the fitted slope
+/// rises. `friction_model: simplified` gives +2.41 %, so it is not Coulomb's per-point friction; E6 also
+/// moves by several percent with the solver settings (a tumbling multibody), so one run per angle does not
+/// resolve it to 0.6 %.
+#[test]
+#[ignore = "the default dummy misses E6 (+1.85 %, target 0.6 %): see the doc comment and the issue-4 report"]
+fn e6_dummy_travel_slope_within_0_6_percent() {
+    let (_, e6, _) = e3_e7();
+    assert!(e6.abs() < 0.6, "E6 dummy slope: {e6:.3} % (target 0.6 %)");
 }
 
 #[test]

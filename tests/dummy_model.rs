@@ -340,3 +340,92 @@ fn free_fall_energy_never_grows() {
         );
     }
 }
+
+/// The lying poses rest every segment on the ground as closely as the joint ranges allow, and none below it:
+/// on the back the head, forearms and heels touch (≤ 3 mm), the rest within 50 mm (the neck: 43 mm between
+/// a thick trunk and head); every joint angle stays inside its range.
+#[test]
+fn lying_poses_rest_every_segment_on_the_ground() {
+    for (text, touching) in [
+        (
+            "pedestrian: {model: dummy, pose: lying_back}\n",
+            &[
+                "head",
+                "forearm_left",
+                "forearm_right",
+                "foot_left",
+                "foot_right",
+                "upper_torso",
+                "pelvis",
+            ][..],
+        ),
+        (
+            "pedestrian: {model: dummy, pose: lying_back, height: 5.83 ft, mass: 49 lb}\n",
+            &[
+                "head",
+                "forearm_left",
+                "forearm_right",
+                "foot_left",
+                "foot_right",
+                "upper_torso",
+                "pelvis",
+            ][..],
+        ),
+        (
+            "pedestrian: {model: dummy, pose: lying_front}\n",
+            &[
+                "head",
+                "forearm_left",
+                "forearm_right",
+                "foot_left",
+                "foot_right",
+                "upper_torso",
+                "pelvis",
+            ][..],
+        ),
+    ] {
+        let m = model_of(text);
+        let model::PedestrianModel::Dummy(d) = &m.pedestrian else {
+            panic!("dummy")
+        };
+        for (s, p) in d.body.segments.iter().zip(&d.initial_poses) {
+            let z = pose::segment_lowest_z(s, p);
+            eprintln!(
+                "{}: {:<16} lowest point {:7.2} mm",
+                text.trim(),
+                s.name,
+                1e3 * z
+            );
+            assert!(
+                z > -1e-9,
+                "{}: {} below the ground ({z} m)",
+                text.trim(),
+                s.name
+            );
+            let limit = if touching.contains(&s.name) {
+                0.003
+            } else if text.contains("front") {
+                0.08
+            } else {
+                0.05
+            };
+            assert!(
+                z < limit,
+                "{}: {} floats {:.1} mm (limit {:.0} mm)",
+                text.trim(),
+                s.name,
+                1e3 * z,
+                1e3 * limit
+            );
+        }
+        for jm in &d.joints {
+            for (a, [lo, hi]) in jm.initial_axes_rad.iter().zip(jm.limits_rad) {
+                assert!(
+                    *a >= lo && *a <= hi,
+                    "joint {} angle {a} outside [{lo}, {hi}]",
+                    JOINTS[jm.index].name
+                );
+            }
+        }
+    }
+}

@@ -77,11 +77,25 @@ impl DummyModel {
                 anatomical[j] = [a.flexion.si(), a.abduction.si(), a.rotation.si()];
             }
         }
-        let axes: Vec<[f64; 3]> = JOINTS
+        let mut axes: Vec<[f64; 3]> = JOINTS
             .iter()
             .zip(&anatomical)
             .map(|(d, a)| d.to_axes(*a))
             .collect();
+        let root =
+            Rotation::from_rotation_z(spec.orientation.si()) * pose::base_rotation(spec.pose.base);
+        if spec.pose.base != spec::BasePose::Standing {
+            // Joints the scenario sets keep its angles; the others lay the body on the ground.
+            let keep: Vec<bool> = (0..JOINTS.len())
+                .map(|j| {
+                    spec.pose
+                        .joints
+                        .keys()
+                        .any(|k| joints::joints_matching(k).contains(&j))
+                })
+                .collect();
+            pose::rest_on_ground(&body, &mut axes, root, &keep);
+        }
 
         let mut stiff = vec![(spec.joint_stiffness.si(), spec.joint_damping.si()); JOINTS.len()];
         let mut over: Vec<(&String, &spec::JointOverride)> = spec.joints.iter().collect();
@@ -111,8 +125,6 @@ impl DummyModel {
             })
             .collect();
 
-        let root =
-            Rotation::from_rotation_z(spec.orientation.si()) * pose::base_rotation(spec.pose.base);
         let mut poses = pose::forward_kinematics(&body, &axes, root);
         let c = pose::com(&body, &poses);
         let lift = spec.position.z.si() - pose::lowest_z(&body, &poses);

@@ -118,3 +118,82 @@ pub fn com(body: &Body, poses: &[SegmentPose]) -> Vector {
     }
     c / body.mass_kg
 }
+
+/// The lowest point of one segment's shapes, world z.
+pub fn segment_lowest_z(segment: &super::anthropometry::Segment, p: &SegmentPose) -> f64 {
+    let com = v(segment.com_m);
+    let at = |x: [f64; 3]| (p.translation + p.rotation * (v(x) - com)).z;
+    segment
+        .shapes
+        .iter()
+        .map(|sh| match *sh {
+            ZeroShape::Capsule { a, b, radius } => at(a).min(at(b)) - radius,
+            ZeroShape::Ball { center, radius } => at(center) - radius,
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Angular grid of the search in [`rest_on_ground`], rad, and its margin inside each joint's range.
+const REST_SEARCH_STEP_RAD: f64 = 0.5 * PI_OVER_180;
+const REST_LIMIT_MARGIN_RAD: f64 = 2.0 * PI_OVER_180;
+const PI_OVER_180: f64 = std::f64::consts::PI / 180.0;
+
+/// Lays a lying dummy's trunk, limbs, neck, head and feet on the ground instead of holding them in the air.
+///
+/// Turned as a whole from the standing pose, a lying dummy touches the ground only with its trunk: its
+/// limbs are thinner, so they float 7–63 mm above it (and on the front the toes prop the body 0.1 m up).
+/// Such a body landing from a launch hits with the trunk first and then swings its limbs down onto the
+/// ground, so its landing is not the single impact the closed forms assume. This turns every joint not in
+/// `keep` about its flexion axis (within its range, 2° inside the limits) so that the ground clearance of
+/// every segment (its lowest point above the pelvis's, the pelvis being the root) is as small as possible
+/// with no segment below the ground: coordinate descent over the joints, parent before child, on the sum
+/// of squared clearances, a penetration weighing 1× in the first pass and up to 1000× in the last, so
+/// that a chain (hip, knee, ankle) can first settle as a whole and then be pushed out of the ground.
+pub fn rest_on_ground(body: &Body, axes: &mut [[f64; 3]], root: Rotation, keep: &[bool]) {
+    let pelvis = body.segment("pelvis").expect("pelvis");
+    let cost = |axes: &[[f64; 3]], penalty: f64| {
+        let poses = forward_kinematics(body, axes, root);
+        let ground = segment_lowest_z(&body.segments[pelvis], &poses[pelvis]);
+        body.segments
+            .iter()
+            .zip(&poses)
+            .map(|(s, p)| {
+                let gap = segment_lowest_z(s, p) - ground;
+                if gap >= 0.0 {
+                    gap * gap
+                } else {
+                    penalty * gap * gap
+                }
+            })
+            .sum::<f64>()
+    };
+    for penalty in [1.0, 3.0, 10.0, 30.0, 100.0, 1000.0, 1000.0] {
+        for (j, def) in JOINTS.iter().enumerate() {
+            if keep[j] {
+                continue;
+            }
+            let [lo, hi] = def.limits_rad()[0];
+            let (lo, hi) = (lo + REST_LIMIT_MARGIN_RAD, hi - REST_LIMIT_MARGIN_RAD);
+            let mut best = (cost(axes, penalty), axes[j][0]);
+            let try_angle = |a: f64, axes: &mut [[f64; 3]], best: &mut (f64, f64)| {
+                let current = axes[j][0];
+                axes[j][0] = a;
+                let c = cost(axes, penalty);
+                if c < best.0 {
+                    *best = (c, a);
+                }
+                axes[j][0] = current;
+            };
+            let n = ((hi - lo) / REST_SEARCH_STEP_RAD).floor() as usize;
+            for k in 0..=n {
+                try_angle(lo + k as f64 * REST_SEARCH_STEP_RAD, axes, &mut best);
+            }
+            let centre = best.1;
+            for k in -50..=50 {
+                let a = (centre + k as f64 * 0.01 * PI_OVER_180).clamp(lo, hi);
+                try_angle(a, axes, &mut best);
+            }
+            axes[j][0] = best.1;
+        }
+    }
+}

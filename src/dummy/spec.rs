@@ -117,9 +117,13 @@ pub enum BasePose {
     /// Upright, feet flat on the ground, arms hanging 8° abducted.
     #[default]
     Standing,
-    /// The standing pose laid on its back, head toward `orientation`, its lowest point on the ground.
+    /// The standing pose laid on its back, head toward `orientation`, its lowest point on the ground, then
+    /// each joint's flexion turned so every segment rests on the ground as closely as its range of motion
+    /// allows (`pose::rest_on_ground`; default dummy: head, forearms, heels within 2 mm, thighs 13 mm,
+    /// upper arms 24 mm, neck 43 mm).
     LyingBack,
-    /// The standing pose laid on its front.
+    /// The standing pose laid on its front, settled the same way (the feet cannot plantarflex flat, so
+    /// the toes keep the shanks up to 78 mm off the ground).
     LyingFront,
 }
 

@@ -321,8 +321,11 @@ fn median_throw_grows_with_speed() {
 #[test]
 fn no_speed_below_searle_minimum() {
     let mut fails = vec![];
+    // A member that did not come to rest has no throw; `every_member_comes_to_rest` reports it.
     for m in members() {
-        let d = m.m("throw_distance_m").expect("a throw");
+        let Some(d) = m.m("throw_distance_m") else {
+            continue;
+        };
         let v_min = (2.0 * MU * G * d / (1.0 + MU * MU)).sqrt();
         if m.speed_mps < v_min {
             fails.push(format!(

@@ -38,11 +38,16 @@ vehicle:
 contact:
   pedestrian_ground: {friction: 0.511, restitution: 0}   # measured at the scene (Table 4)
   pedestrian_vehicle: {friction: 0.5, restitution: 0}    # Table 4
-integrator:                 # the dummy scenarios' solver settings (impact-probe.md "R" at 1 ms)
+# Solver: stiffer contacts and more iterations than the dummy-only scenarios (300 Hz, 4 PGS). Measured on
+# 100 members of Scenarios 2 and 4 (26–42 mph): at 300 Hz / 4 PGS 33 members exceed 10 mm of penetration
+# (a light upper arm pressed into the ground by the trunk through the shoulder, a shank driven into the
+# other by the bumper, segments into the car); 1000 Hz / 4 PGS: 20 (segment–segment only); 1000 Hz /
+# 8 PGS: none (worst 9.5 mm). See README "Status and known limits".
+integrator:
   dt: 1 ms
   substeps: 4
-  pgs_iterations: 4
-  contact_frequency: 300
+  pgs_iterations: 8
+  contact_frequency: 1000
   contact_damping_ratio: 1
   duration: 20 s            # rest normally comes at 2–5 s; the cap only ends a creeping run
 record:

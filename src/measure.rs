@@ -83,6 +83,9 @@ enum Phase {
     Slide,
 }
 
+/// The window, in steps, of the averaged speed in the rest test (see `Measurements::step`).
+pub const REST_WINDOW_STEPS: usize = 10;
+
 pub struct Measurements {
     dt: f64,
     g: f64,
@@ -109,6 +112,8 @@ pub struct Measurements {
     first_contact_point: Option<[f64; 3]>,
     slide_fit: LineFit,
     rest_since: Option<f64>,
+    /// Each pedestrian body's position over the last [`REST_WINDOW_STEPS`] steps (oldest first).
+    recent_positions: std::collections::VecDeque<Vec<[f64; 3]>>,
     at_rest: bool,
     last_com: [f64; 3],
     last_time: f64,
@@ -163,6 +168,7 @@ impl Measurements {
             first_contact_point: None,
             slide_fit: LineFit::default(),
             rest_since: None,
+            recent_positions: Default::default(),
             at_rest: false,
             last_com: [0.0; 3],
             last_time: 0.0,
@@ -299,10 +305,29 @@ impl Measurements {
             }
         }
 
-        let still = self.pedestrian.iter().all(|&b| {
+        // A body is still when it is slower than the rest speed now, or on average over the last
+        // REST_WINDOW_STEPS steps: a light segment pinned at rest between stiff contacts and joints can sit in
+        // a solver limit cycle (seen: the neck, period 3 steps, ±0.02 m/s, no net motion) forever.
+        let positions: Vec<[f64; 3]> = self
+            .pedestrian
+            .iter()
+            .map(|&b| states[b as usize].pose.translation_m)
+            .collect();
+        let window = (self.recent_positions.len() == REST_WINDOW_STEPS)
+            .then(|| self.recent_positions.front().expect("full window"));
+        let span = REST_WINDOW_STEPS as f64 * self.dt;
+        let still = self.pedestrian.iter().enumerate().all(|(k, &b)| {
             let v = states[b as usize].linvel_mps;
-            (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt() < self.rest_speed
+            let now = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt() < self.rest_speed;
+            now || window.is_some_and(|old| {
+                let d = [0, 1, 2].map(|i| positions[k][i] - old[k][i]);
+                (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt() < self.rest_speed * span
+            })
         });
+        if self.recent_positions.len() == REST_WINDOW_STEPS {
+            self.recent_positions.pop_front();
+        }
+        self.recent_positions.push_back(positions);
         if still {
             let since = *self.rest_since.get_or_insert(time_s);
             if time_s - since >= self.rest_hold - 1e-12 && self.phase != Phase::Flight {
@@ -313,7 +338,7 @@ impl Measurements {
                     body: self.pedestrian[0],
                     position_world_m: com,
                     detail: format!(
-                        "every pedestrian body below {} m/s for {} s",
+                        "every pedestrian body below {} m/s (now or over {REST_WINDOW_STEPS} steps) for {} s",
                         self.rest_speed, self.rest_hold
                     ),
                 });

@@ -273,7 +273,7 @@ pub struct Integrator {
     /// The run stops after this much simulated time if it has not come to rest. Default 30 s.
     #[serde(default = "defaults::duration")]
     pub duration: Time,
-    /// Rest: every pedestrian body slower than this… Default 0.01 m/s.
+    /// Rest: every pedestrian body slower than this (at the step, or on average over the last 10 steps)… Default 0.01 m/s.
     #[serde(default = "defaults::rest_speed")]
     pub rest_speed: Speed,
     /// …for this long. Default 0.1 s.

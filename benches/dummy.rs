@@ -1,7 +1,11 @@
 //! Benchmark of the articulated dummy (`cargo bench --bench dummy`): single-threaded steps per second of a
-//! dummy world, bare (`PhysicsWorld::step` only) and inside the full run loop (contacts, measurements,
+//! dummy world, bare (`World::step_physics` only) and inside the full run loop (contacts, measurements,
 //! solver health, no log), and the wall time of one complete E7 dummy run (30° launch at 30 mph, launch to
 //! rest) from the shipped scenario. Plain `std::time::Instant`, best and median of several repetitions.
+//!
+//! Every case runs twice, as the reference (every joint-limit row at every step) and as shipped (limit rows
+//! only near the limits, `DummyModel::dynamic_limits`), repetitions alternating so both see the same machine
+//! load; the last column is the ratio of the medians (shipped / reference).
 
 use pedimpact::{model, run, scenario, world};
 use std::path::Path;
@@ -21,86 +25,119 @@ fn scenario_model(file: &str, run_filter: &str) -> model::Model {
     model::compile(r)
 }
 
+/// The reference and the shipped variant of a model.
+fn variants(m: &model::Model) -> [model::Model; 2] {
+    let mut reference = m.clone();
+    if let model::PedestrianModel::Dummy(d) = &mut reference.pedestrian {
+        d.dynamic_limits = false;
+    }
+    let mut shipped = m.clone();
+    if let model::PedestrianModel::Dummy(d) = &mut shipped.pedestrian {
+        d.dynamic_limits = true;
+    }
+    [reference, shipped]
+}
+
 fn stats(mut xs: Vec<f64>) -> (f64, f64) {
     xs.sort_by(|a, b| a.partial_cmp(b).unwrap());
     (xs[xs.len() - 1], xs[xs.len() / 2])
 }
 
-/// Steps per second of `steps` bare physics steps, best and median over the repetitions.
-fn bare(m: &model::Model, steps: usize) -> (f64, f64) {
-    let rates = (0..REPS)
-        .map(|_| {
-            let mut w = world::build(m);
-            let t = Instant::now();
-            for _ in 0..steps {
-                w.physics.step();
-            }
-            steps as f64 / t.elapsed().as_secs_f64()
-        })
-        .collect();
-    stats(rates)
+/// Runs `f` on both variants, alternating (and alternating which goes first), REPS times each; returns the
+/// samples per variant.
+fn alternate<T>(m: &model::Model, mut f: impl FnMut(&model::Model) -> T) -> [Vec<T>; 2] {
+    let vs = variants(m);
+    let mut out = [Vec::new(), Vec::new()];
+    for rep in 0..REPS {
+        for k in [rep % 2, 1 - rep % 2] {
+            out[k].push(f(&vs[k]));
+        }
+    }
+    out
 }
 
-/// Steps per second of the full run loop to its end (rest or duration), best and median; and wall time.
-fn full(m: &model::Model) -> ((f64, f64), (f64, f64), u64) {
-    let mut rates = Vec::new();
-    let mut walls = Vec::new();
-    let mut steps = 0;
-    for _ in 0..REPS {
-        let t = Instant::now();
-        let o = run::simulate(m, &mut run::NoObserver).expect("run");
-        let el = t.elapsed().as_secs_f64();
-        steps = o.steps;
-        rates.push(o.steps as f64 / el);
-        walls.push(-el); // best = shortest
-    }
-    let (wb, wm) = stats(walls);
-    (stats(rates), (-wb, -wm), steps)
+fn row(case: &str, steps: u64, samples: [Vec<f64>; 2]) {
+    let [(rb, rm), (sb, sm)] = samples.map(stats);
+    println!(
+        "{case:<56} {steps:>6} {rb:>9.0} {rm:>9.0} {sb:>9.0} {sm:>9.0} {:>7.3}",
+        sm / rm
+    );
 }
 
 fn main() {
-    println!("pedimpact dummy benchmark: 1 thread, release, {REPS} repetitions (best / median)");
     println!(
-        "{:<58} {:>10} {:>12} {:>12}",
-        "case", "steps", "steps/s best", "steps/s med"
+        "pedimpact dummy benchmark: 1 thread, release, {REPS} repetitions per variant, alternating"
     );
-    let slide = scenario_model("e2-deceleration-dummy.yaml", "");
-    let (b, md) = bare(&slide, 2000);
     println!(
-        "{:<58} {:>10} {:>12.0} {:>12.0}",
-        "lying dummy sliding at 30 mph (E2 settings), bare step", 2000, b, md
+        "{:<56} {:>6} {:>19} {:>19} {:>7}",
+        "", "", "reference steps/s", "shipped steps/s", "ratio"
+    );
+    println!(
+        "{:<56} {:>6} {:>9} {:>9} {:>9} {:>9} {:>7}",
+        "case", "steps", "best", "median", "best", "median", "med"
+    );
+    let bare = |steps: usize| {
+        move |m: &model::Model| {
+            let mut w = world::build(m);
+            let t = Instant::now();
+            for _ in 0..steps {
+                w.step_physics();
+            }
+            steps as f64 / t.elapsed().as_secs_f64()
+        }
+    };
+    let slide = scenario_model("e2-deceleration-dummy.yaml", "");
+    row(
+        "lying dummy sliding at 30 mph (E2 settings), bare step",
+        2000,
+        alternate(&slide, bare(2000)),
     );
     let standing_text = "pedestrian: {model: dummy, support: none}\nintegrator: {substeps: 4, pgs_iterations: 4, contact_frequency: 300, contact_damping_ratio: 1}\n";
     let standing = model::compile(
         &scenario::load_str(Path::new("standing.yaml"), standing_text).expect("scenario")[0],
     );
-    let (b, md) = bare(&standing, 2000);
-    println!(
-        "{:<58} {:>10} {:>12.0} {:>12.0}",
-        "standing dummy released, collapsing (E2 settings), bare", 2000, b, md
-    );
-    let ((rb, rm), (wb, wm), steps) = full(&slide);
-    println!(
-        "{:<58} {:>10} {:>12.0} {:>12.0}",
-        "E2 dummy run, full run loop to rest", steps, rb, rm
+    row(
+        "standing dummy released, collapsing (E2 settings), bare",
+        2000,
+        alternate(&standing, bare(2000)),
     );
     let e7 = scenario_model("e3-e7-launch-angle-dummy.yaml", "angle=30deg");
-    let ((rb7, rm7), (wb7, wm7), steps7) = full(&e7);
-    println!(
-        "{:<58} {:>10} {:>12.0} {:>12.0}",
-        "E7 dummy run (30 deg, 30 mph), full run loop to rest", steps7, rb7, rm7
-    );
+    let mut walls = Vec::new();
+    for (name, m) in [("E2", &slide), ("E7", &e7)] {
+        let mut steps = 0;
+        let samples = alternate(m, |m| {
+            let t = Instant::now();
+            let o = run::simulate(m, &mut run::NoObserver).expect("run");
+            let el = t.elapsed().as_secs_f64();
+            steps = o.steps;
+            (o.steps as f64 / el, -el)
+        });
+        let [r0, r1] = samples
+            .clone()
+            .map(|v| v.iter().map(|x| x.0).collect::<Vec<_>>());
+        let [w0, w1] = samples.map(|v| v.iter().map(|x| x.1).collect::<Vec<_>>());
+        row(
+            &format!("{name} dummy run, full run loop to rest"),
+            steps,
+            [r0, r1],
+        );
+        walls.push((name, steps, [w0, w1]));
+    }
     println!();
     println!(
-        "{:<58} {:>10} {:>12} {:>12}",
-        "wall time of one complete run", "steps", "best s", "median s"
+        "{:<56} {:>6} {:>19} {:>19} {:>7}",
+        "wall time of one complete run", "", "reference s", "shipped s", "ratio"
     );
-    println!(
-        "{:<58} {:>10} {:>12.3} {:>12.3}",
-        "E2 dummy run (30 mph slide, launch to rest)", steps, wb, wm
-    );
-    println!(
-        "{:<58} {:>10} {:>12.3} {:>12.3}",
-        "E7 dummy run (30 deg, 30 mph, launch to rest)", steps7, wb7, wm7
-    );
+    for (name, steps, w) in walls {
+        let [(rb, rm), (sb, sm)] = w.map(stats);
+        println!(
+            "{:<56} {steps:>6} {:>9.3} {:>9.3} {:>9.3} {:>9.3} {:>7.3}",
+            format!("{name} dummy run (launch to rest)"),
+            -rb,
+            -rm,
+            -sb,
+            -sm,
+            sm / rm
+        );
+    }
 }

@@ -97,7 +97,7 @@ pub fn simulate(model: &Model, observer: &mut dyn RunObserver) -> Result<RunOutc
         if let Some(v) = vehicle.as_mut() {
             v.before_step(&mut world);
         }
-        world.physics.step();
+        world.step_physics();
         if let Some(d) = &world.dummy {
             d.update_com_frame(&mut world.physics, &world.handles);
         }

@@ -28,6 +28,17 @@ pub struct World {
 
 pub const GROUND: u32 = 0;
 
+impl World {
+    /// One physics step: the dummy's per-step joint update ([`crate::dummy::DummyWorld::before_step`]),
+    /// then `physics.step()`. Everything that steps a world with a dummy goes through here.
+    pub fn step_physics(&mut self) {
+        if let Some(d) = self.dummy.as_mut() {
+            d.before_step(&mut self.physics);
+        }
+        self.physics.step();
+    }
+}
+
 /// Builds the world at t = 0.
 pub fn build(model: &Model) -> World {
     let mut physics = PhysicsWorld::new();

@@ -80,7 +80,7 @@ fn mass_inertia_and_com_height_are_the_scaled_de_leva_values() {
         assert_eq!(dw.segments.len(), 14);
         // rapier's own mass properties (after a step, so additional properties would show too).
         w.physics.gravity = rapier3d_f64::math::Vector::ZERO;
-        w.physics.step();
+        w.step_physics();
         let mut total = 0.0;
         for (k, &b) in dw.segments.iter().enumerate() {
             let rb = &w.physics.bodies[w.handles[b as usize]];
@@ -209,7 +209,7 @@ fn worst_limit_excess(m: &model::Model, steps: usize) -> (f64, String) {
     let dw = w.dummy.clone().unwrap();
     let mut worst = (0.0f64, String::new());
     for step in 0..steps {
-        w.physics.step();
+        w.step_physics();
         for (k, h) in dw.joints.iter().enumerate() {
             let j = w.physics.impulse_joints.get(*h).unwrap();
             let a = build::joint_angles_rad(&w.physics, j);
@@ -309,13 +309,13 @@ fn free_fall_energy_never_grows() {
             w.physics.bodies[w.handles[b as usize]].set_angvel(v, true);
         }
         // The first step resolves the joint-violating spins (inelastic); measure from there on.
-        w.physics.step();
+        w.step_physics();
         let mut prev = energy(&w, &m);
         let e0 = prev;
         let mut worst_growth = f64::NEG_INFINITY;
         let mut worst_above_e0 = (f64::NEG_INFINITY, 0usize);
         for step in 0..2000 {
-            w.physics.step();
+            w.step_physics();
             let e = energy(&w, &m);
             worst_growth = worst_growth.max(e - prev);
             if e - e0 > worst_above_e0.0 {

@@ -31,7 +31,30 @@ pub struct DummyWorld {
     pub com_frame: u32,
     /// Still held (gravity off on every segment).
     pub supported: bool,
+    /// Per joint (order of `joints`): the limits of its free angular axes and which of them rapier has
+    /// this step (see [`DummyWorld::before_step`]).
+    pub limits: Vec<JointLimitState>,
+    /// Limit rows only near the limits ([`super::DummyModel::dynamic_limits`]).
+    pub dynamic_limits: bool,
 }
+
+/// The limits of one joint's free angular axes and which of them are given to rapier.
+#[derive(Clone, Debug)]
+pub struct JointLimitState {
+    /// Free angular axes (AngX, then AngY, AngZ for a spherical joint).
+    pub dofs: usize,
+    pub limits_rad: [[f64; 2]; 3],
+    /// Bit i: rapier has the limit of free axis i.
+    pub enabled: u8,
+}
+
+/// A limit row is given to rapier while the axis is within this angle of its limit (or past it), plus
+/// [`LIMIT_REACH_STEPS`] steps of travel at the joint's current relative angular speed, rad (5°).
+pub const LIMIT_MARGIN_RAD: f64 = 5.0 * std::f64::consts::PI / 180.0;
+/// Steps of travel at the current relative angular speed added to [`LIMIT_MARGIN_RAD`].
+pub const LIMIT_REACH_STEPS: f64 = 3.0;
+
+const ANG_AXES: [JointAxis; 3] = [JointAxis::AngX, JointAxis::AngY, JointAxis::AngZ];
 
 fn v(a: [f64; 3]) -> Vector {
     Vector::new(a[0], a[1], a[2])
@@ -141,6 +164,7 @@ pub fn insert(
     }
 
     let mut joints = Vec::new();
+    let mut limits = Vec::new();
     for jm in &model.joints {
         let def = &JOINTS[jm.index];
         let (p, c) = (&body.segments[jm.parent], &body.segments[jm.child]);
@@ -160,7 +184,7 @@ pub fn insert(
             .local_frame1(Pose::from_parts(centre - v(p.com_m), rj))
             .local_frame2(Pose::from_parts(centre - v(c.com_m), rj))
             .contacts_enabled(false);
-        let axes = [JointAxis::AngX, JointAxis::AngY, JointAxis::AngZ];
+        let axes = ANG_AXES;
         let (k, d) = (jm.stiffness_nm_per_rad, jm.damping_nms_per_rad);
         for (i, axis) in axes.iter().enumerate().take(def.dofs()) {
             b = b.limits(*axis, jm.limits_rad[i]);
@@ -174,6 +198,11 @@ pub fn insert(
                 );
             }
         }
+        limits.push(JointLimitState {
+            dofs: def.dofs(),
+            limits_rad: jm.limits_rad,
+            enabled: (1u8 << def.dofs()) - 1,
+        });
         joints.push(physics.impulse_joints.insert(
             seg_handles[jm.parent],
             seg_handles[jm.child],
@@ -208,10 +237,57 @@ pub fn insert(
         joints,
         com_frame,
         supported: model.support_until_contact,
+        limits,
+        dynamic_limits: model.dynamic_limits,
     }
 }
 
 impl DummyWorld {
+    /// Call before every `physics.step()`. Gives rapier the limit row of a free axis only while the axis is
+    /// near its limit: rapier's angular limit row is unilateral and engages only at a substep whose start
+    /// angle is at or past the limit (impulse bounds [0, 0] otherwise, and a limit row never enters the
+    /// orthogonalisation of the other rows), so a row whose axis cannot reach the limit during the step
+    /// contributes exactly nothing and dropping it leaves the step unchanged. "Cannot reach": the axis is more
+    /// than [`LIMIT_MARGIN_RAD`] + [`LIMIT_REACH_STEPS`] · |ω₂ − ω₁| · dt inside its range (the joint's
+    /// whole relative angular speed, not only the axis' share). A pure function of the state: deterministic.
+    pub fn before_step(&mut self, physics: &mut PhysicsWorld) {
+        if !self.dynamic_limits {
+            return;
+        }
+        let dt = physics.integration_parameters.dt;
+        for (h, st) in self.joints.iter().zip(self.limits.iter_mut()) {
+            let Some(j) = physics.impulse_joints.get(*h) else {
+                continue;
+            };
+            let (b1, b2) = (&physics.bodies[j.body1()], &physics.bodies[j.body2()]);
+            let f1 = b1.position().rotation * j.data.local_frame1.rotation;
+            let f2 = b2.position().rotation * j.data.local_frame2.rotation;
+            let a = super::pose::limit_angles(f1.inverse() * f2);
+            let reach =
+                LIMIT_MARGIN_RAD + LIMIT_REACH_STEPS * (b2.angvel() - b1.angvel()).length() * dt;
+            let mut want = 0u8;
+            for (i, (ai, lim)) in a.iter().zip(&st.limits_rad).enumerate().take(st.dofs) {
+                // Written so that a NaN angle keeps the row.
+                if !(*ai > lim[0] + reach && *ai < lim[1] - reach) {
+                    want |= 1 << i;
+                }
+            }
+            if want == st.enabled {
+                continue;
+            }
+            // Any mutable access makes rapier rebuild its joint assembly at the next step: only on a change.
+            let j = physics.impulse_joints.get_mut(*h, false).expect("joint");
+            for (i, axis) in ANG_AXES.iter().enumerate().take(st.dofs) {
+                if want & (1 << i) != 0 {
+                    j.data.set_limits(*axis, st.limits_rad[i]);
+                } else {
+                    j.data.limit_axes.remove((*axis).into());
+                }
+            }
+            st.enabled = want;
+        }
+    }
+
     /// Whole-body centre of mass position and velocity, world frame.
     pub fn com(&self, physics: &PhysicsWorld, handles: &[RigidBodyHandle]) -> (Vector, Vector) {
         let (mut p, mut vel) = (Vector::ZERO, Vector::ZERO);

@@ -58,6 +58,10 @@ pub struct DummyModel {
     pub initial_poses: Vec<SegmentPose>,
     /// Gravity off until the first contact with a body that is neither the dummy nor the ground.
     pub support_until_contact: bool,
+    /// Give rapier a joint's limit row only while the axis is within reach of its limit (see
+    /// [`build::DummyWorld::before_step`]); `false` keeps every limit row at every step (the reference for
+    /// the equivalence test and the benchmark). Default `true`.
+    pub dynamic_limits: bool,
 }
 
 impl DummyModel {
@@ -129,6 +133,7 @@ impl DummyModel {
             joints,
             initial_poses: poses,
             support_until_contact,
+            dynamic_limits: true,
         }
     }
 }

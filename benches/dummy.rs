@@ -3,9 +3,11 @@
 //! solver health, no log), and the wall time of one complete E7 dummy run (30° launch at 30 mph, launch to
 //! rest) from the shipped scenario. Plain `std::time::Instant`, best and median of several repetitions.
 //!
-//! Every case runs twice, as the reference (every joint-limit row at every step) and as shipped (limit rows
-//! only near the limits, `DummyModel::dynamic_limits`), repetitions alternating so both see the same machine
-//! load; the last column is the ratio of the medians (shipped / reference).
+//! Every case runs in three variants, repetitions alternating (rotating which goes first) so all see the
+//! same machine load: A the reference (every joint-limit row at every step, a motor row on every spring axis),
+//! B limit rows only near the limits (`DummyModel::dynamic_limits`, shipped; bit-identical to A), C = B plus
+//! explicit spring torques where stable (`DummyModel::explicit_springs`, an experiment, off by default).
+//! The last columns are the ratios of the medians to A's.
 
 use pedimpact::{model, run, scenario, world};
 use std::path::Path;
@@ -25,17 +27,22 @@ fn scenario_model(file: &str, run_filter: &str) -> model::Model {
     model::compile(r)
 }
 
-/// The reference and the shipped variant of a model.
-fn variants(m: &model::Model) -> [model::Model; 2] {
-    let mut reference = m.clone();
-    if let model::PedestrianModel::Dummy(d) = &mut reference.pedestrian {
-        d.dynamic_limits = false;
-    }
-    let mut shipped = m.clone();
-    if let model::PedestrianModel::Dummy(d) = &mut shipped.pedestrian {
-        d.dynamic_limits = true;
-    }
-    [reference, shipped]
+/// The variants: (dynamic limits, explicit springs).
+const VARIANTS: [(bool, bool); N] = [(false, false), (true, false), (true, true)];
+const N: usize = 3;
+
+fn variants(m: &model::Model) -> Vec<model::Model> {
+    VARIANTS
+        .iter()
+        .map(|&(l, s)| {
+            let mut v = m.clone();
+            if let model::PedestrianModel::Dummy(d) = &mut v.pedestrian {
+                d.dynamic_limits = l;
+                d.explicit_springs = s;
+            }
+            v
+        })
+        .collect()
 }
 
 fn stats(mut xs: Vec<f64>) -> (f64, f64) {
@@ -45,36 +52,45 @@ fn stats(mut xs: Vec<f64>) -> (f64, f64) {
 
 /// Runs `f` on both variants, alternating (and alternating which goes first), REPS times each; returns the
 /// samples per variant.
-fn alternate<T>(m: &model::Model, mut f: impl FnMut(&model::Model) -> T) -> [Vec<T>; 2] {
+fn alternate<T>(m: &model::Model, mut f: impl FnMut(&model::Model) -> T) -> [Vec<T>; N] {
     let vs = variants(m);
-    let mut out = [Vec::new(), Vec::new()];
+    let mut out: [Vec<T>; N] = std::array::from_fn(|_| Vec::new());
     for rep in 0..REPS {
-        for k in [rep % 2, 1 - rep % 2] {
+        // Rotate which variant goes first.
+        for i in 0..N {
+            let k = (rep + i) % N;
             out[k].push(f(&vs[k]));
         }
     }
     out
 }
 
-fn row(case: &str, steps: u64, samples: [Vec<f64>; 2]) {
-    let [(rb, rm), (sb, sm)] = samples.map(stats);
-    println!(
-        "{case:<56} {steps:>6} {rb:>9.0} {rm:>9.0} {sb:>9.0} {sm:>9.0} {:>7.3}",
-        sm / rm
-    );
+/// One table row; `sign` −1 for a quantity where lower is better (best = smallest).
+fn row(case: &str, steps: u64, samples: [Vec<f64>; N], sign: f64, prec: usize) {
+    let st = samples.map(|v| {
+        let (b, m) = stats(v.iter().map(|x| x * sign).collect());
+        (b * sign, m * sign)
+    });
+    let mut line = format!("{case:<54} {steps:>5}");
+    for (b, m) in st {
+        line += &format!(" {b:>8.p$} {m:>8.p$}", p = prec);
+    }
+    for (_, m) in &st[1..] {
+        line += &format!(" {:>6.3}", m / st[0].1);
+    }
+    println!("{line}");
 }
 
 fn main() {
     println!(
         "pedimpact dummy benchmark: 1 thread, release, {REPS} repetitions per variant, alternating"
     );
+    println!("variants: A reference (every limit row, a motor row on every spring axis), B limit rows only near");
+    println!("the limits (shipped, bit-identical to A), C = B + explicit spring torques where stable (experiment,");
+    println!("off by default); best and median; ratios of medians B/A and C/A");
     println!(
-        "{:<56} {:>6} {:>19} {:>19} {:>7}",
-        "", "", "reference steps/s", "shipped steps/s", "ratio"
-    );
-    println!(
-        "{:<56} {:>6} {:>9} {:>9} {:>9} {:>9} {:>7}",
-        "case", "steps", "best", "median", "best", "median", "med"
+        "{:<54} {:>5} {:>17} {:>17} {:>17} {:>6} {:>6}",
+        "case", "steps", "A best / med", "B best / med", "C best / med", "B/A", "C/A"
     );
     let bare = |steps: usize| {
         move |m: &model::Model| {
@@ -88,18 +104,22 @@ fn main() {
     };
     let slide = scenario_model("e2-deceleration-dummy.yaml", "");
     row(
-        "lying dummy sliding at 30 mph (E2 settings), bare step",
+        "lying dummy sliding at 30 mph (E2 settings), bare, 1/s",
         2000,
         alternate(&slide, bare(2000)),
+        1.0,
+        0,
     );
     let standing_text = "pedestrian: {model: dummy, support: none}\nintegrator: {substeps: 4, pgs_iterations: 4, contact_frequency: 300, contact_damping_ratio: 1}\n";
     let standing = model::compile(
         &scenario::load_str(Path::new("standing.yaml"), standing_text).expect("scenario")[0],
     );
     row(
-        "standing dummy released, collapsing (E2 settings), bare",
+        "standing dummy released, collapsing, bare, 1/s",
         2000,
         alternate(&standing, bare(2000)),
+        1.0,
+        0,
     );
     let e7 = scenario_model("e3-e7-launch-angle-dummy.yaml", "angle=30deg");
     let mut walls = Vec::new();
@@ -110,34 +130,28 @@ fn main() {
             let o = run::simulate(m, &mut run::NoObserver).expect("run");
             let el = t.elapsed().as_secs_f64();
             steps = o.steps;
-            (o.steps as f64 / el, -el)
+            (o.steps as f64 / el, el)
         });
-        let [r0, r1] = samples
+        let rates = samples
             .clone()
             .map(|v| v.iter().map(|x| x.0).collect::<Vec<_>>());
-        let [w0, w1] = samples.map(|v| v.iter().map(|x| x.1).collect::<Vec<_>>());
+        let w = samples.map(|v| v.iter().map(|x| x.1).collect::<Vec<_>>());
         row(
-            &format!("{name} dummy run, full run loop to rest"),
+            &format!("{name} dummy run, full run loop to rest, steps/s"),
             steps,
-            [r0, r1],
+            rates,
+            1.0,
+            0,
         );
-        walls.push((name, steps, [w0, w1]));
+        walls.push((name, steps, w));
     }
-    println!();
-    println!(
-        "{:<56} {:>6} {:>19} {:>19} {:>7}",
-        "wall time of one complete run", "", "reference s", "shipped s", "ratio"
-    );
     for (name, steps, w) in walls {
-        let [(rb, rm), (sb, sm)] = w.map(stats);
-        println!(
-            "{:<56} {steps:>6} {:>9.3} {:>9.3} {:>9.3} {:>9.3} {:>7.3}",
-            format!("{name} dummy run (launch to rest)"),
-            -rb,
-            -rm,
-            -sb,
-            -sm,
-            sm / rm
+        row(
+            &format!("{name} dummy run, wall time (launch to rest), s"),
+            steps,
+            w,
+            -1.0,
+            3,
         );
     }
 }

@@ -213,3 +213,38 @@ fn explicit_spring_axes_per_dummy() {
         eprintln!("  {}", xs.join("\n  "));
     }
 }
+
+#[test]
+fn dummy_runs_give_the_same_bytes_for_one_and_two_threads() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/paper/e8-launch-speed-dummy.yaml");
+    let out = |name: &str, jobs: &str| {
+        let o = dir.path().join(name);
+        let st = std::process::Command::new(env!("CARGO_BIN_EXE_pedimpact"))
+            .args(["run", scenario.to_str().unwrap(), "-o", o.to_str().unwrap()])
+            .args(["--jobs", jobs])
+            .output()
+            .expect("pedimpact runs");
+        assert!(
+            st.status.success(),
+            "{}",
+            String::from_utf8_lossy(&st.stderr)
+        );
+        o
+    };
+    let (a, b) = (out("a", "1"), out("b", "2"));
+    let mut names: Vec<_> = std::fs::read_dir(&a)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    names.sort();
+    assert_eq!(names.len(), 5 + 2, "five logs and two summaries: {names:?}");
+    for n in &names {
+        let (x, y) = (
+            std::fs::read(a.join(n)).unwrap(),
+            std::fs::read(b.join(n)).unwrap(),
+        );
+        assert!(x == y, "{n:?} differs between --jobs 1 and --jobs 2");
+    }
+}

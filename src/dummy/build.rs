@@ -55,8 +55,10 @@ pub struct ExplicitSpring {
 }
 
 /// Largest c·dt/I and k·dt²/I (I: a lower bound of the axis' effective inertia) for which a spring-damper
-/// is applied explicitly: the explicit step's velocity factor 1 − c·dt/I then differs from the implicit
-/// 1/(1 + c·dt/I) by at most (c·dt/I)² ≈ 0.25 %, and the spring's phase error per step is below 0.1 %.
+/// is applied explicitly (only with [`super::DummyModel::explicit_springs`], off by default): the explicit
+/// step's damping factor 1 − c·dt/I is then stable and within x²/(1 + x) ≤ 3.3 % (x = c·dt/I) of the
+/// implicit 1/(1 + x), and the spring's ω·dt ≤ 0.1 (frequency error ≈ (ω·dt)²/24 ≤ 0.04 %; its energy
+/// oscillates by up to ≈ ω·dt/2 of the spring energy instead of decaying like rapier's implicit motor's).
 pub const EXPLICIT_DAMPING_MAX: f64 = 0.2;
 pub const EXPLICIT_STIFFNESS_MAX: f64 = 0.01;
 
@@ -331,6 +333,7 @@ impl DummyWorld {
     /// contributes exactly nothing and dropping it leaves the step unchanged. "Cannot reach": the axis is more
     /// than [`LIMIT_MARGIN_RAD`] + [`LIMIT_REACH_STEPS`] · |ω₂ − ω₁| · dt inside its range (the joint's
     /// whole relative angular speed, not only the axis' share). A pure function of the state: deterministic.
+    /// tests/dummy_fast_joints.rs checks runs bit for bit against giving rapier every limit row.
     pub fn before_step(&mut self, physics: &mut PhysicsWorld, handles: &[RigidBodyHandle]) {
         self.apply_springs(physics, handles);
         if !self.dynamic_limits {

@@ -78,10 +78,13 @@ fn inline(text: &str) -> model::Model {
     model::compile(&scenario::load_str(Path::new("inline.yaml"), text).expect("scenario")[0])
 }
 
-/// Mean number of limit rows rapier gets per step over the first `steps` steps (of 27 with every row).
-fn mean_limit_rows(m: &model::Model, steps: usize) -> f64 {
+/// Mean number of limit rows rapier gets per step over the first `steps` steps (of 27 with every row), and
+/// the share of steps that change the set (each change makes rapier rebuild its joint assembly).
+fn mean_limit_rows(m: &model::Model, steps: usize) -> (f64, f64) {
     let mut w = pedimpact::world::build(m);
     let mut sum = 0u64;
+    let mut changes = 0u64;
+    let mut prev: Vec<u8> = Vec::new();
     for _ in 0..steps {
         w.step_physics();
         let d = w.dummy.as_ref().unwrap();
@@ -90,10 +93,13 @@ fn mean_limit_rows(m: &model::Model, steps: usize) -> f64 {
             .iter()
             .map(|l| l.enabled.count_ones() as u64)
             .sum::<u64>();
+        let now: Vec<u8> = d.limits.iter().map(|l| l.enabled).collect();
+        changes += (!prev.is_empty() && now != prev) as u64;
+        prev = now;
     }
     let misses = w.dummy.as_ref().unwrap().limit_misses;
     assert_eq!(misses, 0, "steps that began past a dropped limit");
-    sum as f64 / steps as f64
+    (sum as f64 / steps as f64, changes as f64 / steps as f64)
 }
 
 fn check(name: &str, m: &model::Model) {
@@ -103,9 +109,11 @@ fn check(name: &str, m: &model::Model) {
         if let model::PedestrianModel::Dummy(d) = &mut dm.pedestrian {
             d.explicit_springs = springs;
         }
+        let (rows, changes) = mean_limit_rows(&dm, 2000);
         eprintln!(
-            "{name} (explicit springs {springs}): mean limit rows {:.1} of 27 over 2000 steps",
-            mean_limit_rows(&dm, 2000)
+            "{name} (explicit springs {springs}): mean limit rows {rows:.1} of 27 over 2000 steps, \
+             set changed in {:.1} % of steps",
+            100.0 * changes
         );
     }
     // With motor rows on every axis, and with the explicit springs.

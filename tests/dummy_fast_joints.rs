@@ -1,0 +1,258 @@
+//! The dummy's joint-limit speed-up is exact: a run with limit rows only near the limits
+//! (`DummyModel::dynamic_limits`, the default) is bit-identical, step by step and in every metric, to the
+//! reference run that gives rapier every limit row at every step, with the springs as motor rows or as
+//! explicit torques. Covers lying, standing, launched and vehicle-impact runs. Also prints which spring axes
+//! are explicit (`DummyModel::explicit_springs`) for three dummies, with their c·dt/I and k·dt²/I.
+
+use pedimpact::trace::{BodyState, Event, Metric, RunHeader, RunObserver, RunStatus, StepRecord};
+use pedimpact::{model, run, scenario};
+use std::path::Path;
+
+/// Every step's body states and contact impulses as raw bits.
+#[derive(Default)]
+struct Bits(Vec<u64>, Vec<String>);
+
+fn push_state(out: &mut Vec<u64>, s: &BodyState) {
+    let p = &s.pose;
+    for x in p
+        .translation_m
+        .iter()
+        .chain(&p.rotation_xyzw)
+        .chain(&s.linvel_mps)
+        .chain(&s.angvel_radps)
+    {
+        out.push(x.to_bits());
+    }
+}
+
+impl RunObserver for Bits {
+    fn begin(&mut self, _: &RunHeader, s: &[BodyState]) -> std::io::Result<()> {
+        s.iter().for_each(|s| push_state(&mut self.0, s));
+        Ok(())
+    }
+    fn step(&mut self, r: &StepRecord<'_>) -> std::io::Result<()> {
+        r.bodies.iter().for_each(|s| push_state(&mut self.0, s));
+        for c in r.contacts {
+            self.0.push(c.normal_impulse_ns.to_bits());
+            self.0.push(c.separation_m.to_bits());
+        }
+        Ok(())
+    }
+    fn event(&mut self, e: &Event) -> std::io::Result<()> {
+        self.1.push(format!("{e:?}"));
+        Ok(())
+    }
+    fn end(&mut self, s: &RunStatus, m: &[Metric]) -> std::io::Result<()> {
+        self.1.push(format!("{s:?}"));
+        for m in m {
+            self.1.push(format!("{} {:x}", m.name, m.value.to_bits()));
+        }
+        Ok(())
+    }
+}
+
+fn run_bits(m: &model::Model, dynamic_limits: bool, explicit_springs: bool) -> (Bits, u64) {
+    let mut m = m.clone();
+    if let model::PedestrianModel::Dummy(d) = &mut m.pedestrian {
+        d.dynamic_limits = dynamic_limits;
+        d.explicit_springs = explicit_springs;
+    }
+    let mut b = Bits::default();
+    let o = run::simulate(&m, &mut b).expect("run");
+    (b, o.steps)
+}
+
+fn shipped(file: &str, filter: &str) -> model::Model {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("scenarios/paper")
+        .join(file);
+    let runs = scenario::load(&path).expect("scenario");
+    model::compile(
+        runs.iter()
+            .find(|r| r.run_id.contains(filter))
+            .expect("run"),
+    )
+}
+
+fn inline(text: &str) -> model::Model {
+    model::compile(&scenario::load_str(Path::new("inline.yaml"), text).expect("scenario")[0])
+}
+
+/// Mean number of limit rows rapier gets per step over the first `steps` steps (of 27 with every row), and
+/// the share of steps that change the set (each change makes rapier rebuild its joint assembly).
+fn mean_limit_rows(m: &model::Model, steps: usize) -> (f64, f64) {
+    let mut w = pedimpact::world::build(m);
+    let mut sum = 0u64;
+    let mut changes = 0u64;
+    let mut prev: Vec<u8> = Vec::new();
+    for _ in 0..steps {
+        w.step_physics();
+        let d = w.dummy.as_ref().unwrap();
+        sum += d
+            .limits
+            .iter()
+            .map(|l| l.enabled.count_ones() as u64)
+            .sum::<u64>();
+        let now: Vec<u8> = d.limits.iter().map(|l| l.enabled).collect();
+        changes += (!prev.is_empty() && now != prev) as u64;
+        prev = now;
+    }
+    let misses = w.dummy.as_ref().unwrap().limit_misses;
+    assert_eq!(misses, 0, "steps that began past a dropped limit");
+    (sum as f64 / steps as f64, changes as f64 / steps as f64)
+}
+
+fn check(name: &str, m: &model::Model) {
+    // Both spring modes; the limit-miss sentinel must stay at zero.
+    let mut dm = m.clone();
+    for springs in [false, true] {
+        if let model::PedestrianModel::Dummy(d) = &mut dm.pedestrian {
+            d.explicit_springs = springs;
+        }
+        let (rows, changes) = mean_limit_rows(&dm, 2000);
+        eprintln!(
+            "{name} (explicit springs {springs}): mean limit rows {rows:.1} of 27 over 2000 steps, \
+             set changed in {:.1} % of steps",
+            100.0 * changes
+        );
+    }
+    // With motor rows on every axis, and with the explicit springs.
+    for springs in [false, true] {
+        let (a, steps_a) = run_bits(m, false, springs);
+        let (b, steps_b) = run_bits(m, true, springs);
+        eprintln!("{name} (explicit springs {springs}): {steps_a} steps");
+        assert_eq!(steps_a, steps_b, "{name}: step count");
+        assert_eq!(a.1, b.1, "{name}: events, status or metrics differ");
+        if let Some(i) = a.0.iter().zip(&b.0).position(|(x, y)| x != y) {
+            panic!("{name}: state word {i} differs");
+        }
+        assert_eq!(a.0.len(), b.0.len(), "{name}: record length");
+    }
+}
+
+#[test]
+fn dynamic_limits_are_bit_identical_to_all_limit_rows() {
+    const SOLVER: &str = "integrator: {substeps: 4, pgs_iterations: 4, contact_frequency: 300, contact_damping_ratio: 1, duration: 4 s}\n";
+    check("E2 slide", &shipped("e2-deceleration-dummy.yaml", ""));
+    check(
+        "E7 30 deg",
+        &shipped("e3-e7-launch-angle-dummy.yaml", "angle=30deg"),
+    );
+    check(
+        "standing collapse",
+        &inline(&format!(
+            "pedestrian: {{model: dummy, support: none}}\n{SOLVER}"
+        )),
+    );
+    for (pose, angle) in [("standing", "-60 deg"), ("lying_front", "-20 deg")] {
+        check(
+            &format!("40 mph {pose} {angle}"),
+            &inline(&format!(
+                "pedestrian: {{model: dummy, pose: {pose}, support: none, position: {{z: 0.3 m}}}}\nlaunch: {{speed: 40 mph, angle: {angle}}}\n{SOLVER}"
+            )),
+        );
+    }
+    check(
+        "stiff joints 200, damping 5",
+        &inline(&format!(
+            "pedestrian: {{model: dummy, joint_stiffness: 200, joint_damping: 5, support: none, position: {{z: 2 m}}}}\nlaunch: {{speed: 8 m/s, angle: 45 deg}}\n{SOLVER}"
+        )),
+    );
+    for n in 1..=4 {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join(format!("scenarios/paper/e9-scenario-{n}.yaml"));
+        let runs = scenario::load(&path).expect("scenario");
+        for r in runs.iter().filter(|r| {
+            ["20", "30", "40"]
+                .iter()
+                .any(|v| r.run_id.ends_with(&format!("speed={v}mph__m00")))
+        }) {
+            check(&r.run_id, &model::compile(r));
+        }
+    }
+}
+
+#[test]
+fn explicit_spring_axes_per_dummy() {
+    for text in [
+        "pedestrian: {model: dummy}\n",
+        "pedestrian: {model: dummy, height: 5.83 ft, mass: 49 lb}\n",
+        "pedestrian: {model: dummy, joint_stiffness: 200, joint_damping: 5}\n",
+    ] {
+        let m = inline(text);
+        let w = pedimpact::world::build(&m);
+        let d = w.dummy.as_ref().unwrap();
+        let n: u32 = d.springs.iter().map(|s| s.axes.count_ones()).sum();
+        let detail: Vec<String> = d
+            .springs
+            .iter()
+            .zip(pedimpact::dummy::joints::JOINTS.iter())
+            .map(|(s, j)| format!("{}:{:03b}", j.name, s.axes))
+            .collect();
+        eprintln!(
+            "{text:?}: {n} of 27 free axes explicit ({})",
+            detail.join(" ")
+        );
+        let model::PedestrianModel::Dummy(dm) = &m.pedestrian else {
+            unreachable!()
+        };
+        let mut xs = Vec::new();
+        for jm in &dm.joints {
+            let def = &pedimpact::dummy::joints::JOINTS[jm.index];
+            let fr = def.frame_rotation_xyzw();
+            let rj = rapier3d_f64::math::Rotation::from_xyzw(fr[0], fr[1], fr[2], fr[3]);
+            for i in 0..def.dofs() {
+                let inertia = pedimpact::dummy::build::axis_inertia_lower_bound(
+                    def.kind,
+                    rj,
+                    &dm.body.segments[jm.parent],
+                    &dm.body.segments[jm.child],
+                    i,
+                );
+                xs.push(format!(
+                    "{}{i} I {:.2e} c·dt/I {:.3} k·dt²/I {:.1e}",
+                    def.name,
+                    inertia,
+                    jm.damping_nms_per_rad * m.integrator.dt_s / inertia,
+                    jm.stiffness_nm_per_rad * m.integrator.dt_s.powi(2) / inertia
+                ));
+            }
+        }
+        eprintln!("  {}", xs.join("\n  "));
+    }
+}
+
+#[test]
+fn dummy_runs_give_the_same_bytes_for_one_and_two_threads() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/paper/e8-launch-speed-dummy.yaml");
+    let out = |name: &str, jobs: &str| {
+        let o = dir.path().join(name);
+        let st = std::process::Command::new(env!("CARGO_BIN_EXE_pedimpact"))
+            .args(["run", scenario.to_str().unwrap(), "-o", o.to_str().unwrap()])
+            .args(["--jobs", jobs])
+            .output()
+            .expect("pedimpact runs");
+        assert!(
+            st.status.success(),
+            "{}",
+            String::from_utf8_lossy(&st.stderr)
+        );
+        o
+    };
+    let (a, b) = (out("a", "1"), out("b", "2"));
+    let mut names: Vec<_> = std::fs::read_dir(&a)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    names.sort();
+    assert_eq!(names.len(), 5 + 2, "five logs and two summaries: {names:?}");
+    for n in &names {
+        let (x, y) = (
+            std::fs::read(a.join(n)).unwrap(),
+            std::fs::read(b.join(n)).unwrap(),
+        );
+        assert!(x == y, "{n:?} differs between --jobs 1 and --jobs 2");
+    }
+}

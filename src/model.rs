@@ -67,6 +67,8 @@ pub struct IntegratorModel {
     pub rest_hold_s: f64,
     /// Soft-contact natural frequency (Hz) and damping ratio for every contact; None: rapier's defaults.
     pub contact_softness: Option<(f64, f64)>,
+    /// Speculative-contact distance, m; None: rapier's default (0.02 m).
+    pub prediction_distance_m: Option<f64>,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -154,6 +156,7 @@ pub fn compile(run: &RunSpec) -> Model {
                 (None, None) => None,
                 (f, z) => Some((f.map(|f| f.si()).unwrap_or(30.0), z.unwrap_or(10.0))),
             },
+            prediction_distance_m: i.prediction_distance.map(|d| d.si()),
         },
         record: RecordModel {
             pose_every_n_steps: s.record.pose_every,

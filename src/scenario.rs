@@ -291,6 +291,12 @@ pub struct Integrator {
     /// Damping ratio of those soft constraints (dimensionless). Default: rapier's, 10 (heavily overdamped).
     #[serde(default)]
     pub contact_damping_ratio: Option<f64>,
+    /// Distance below which contacts are generated ahead of touching (speculative contacts; rapier's
+    /// `normalized_prediction_distance` with a length unit of 1 m), m. Default rapier's 0.02 m. It must stay
+    /// clear of the relative travel per step, or a first contact can be solved a step late: a car at
+    /// 41–43 mph moves 18.3–19.2 mm per 1 ms step and then entered a thigh by 18.4 mm (e9 scenarios: 0.05 m).
+    #[serde(default)]
+    pub prediction_distance: Option<Length>,
 }
 
 impl Default for Integrator {
@@ -804,6 +810,15 @@ fn validate(path: &Path, text: &str, mut s: Scenario) -> Result<Scenario, Scenar
             "a positive speed and a time ≥ 0",
             format!("{} m/s, {} s", i.rest_speed.si(), i.rest_hold.si()),
         ));
+    }
+    if let Some(d) = i.prediction_distance {
+        if !(d.si() > 0.0 && d.si() <= 1.0) {
+            return Err(bad(
+                "integrator.prediction_distance",
+                "a length above 0 and at most 1 m",
+                format!("{} m", d.si()),
+            ));
+        }
     }
     if s.record.pose_every == 0 {
         return Err(bad("record.pose_every", "at least 1 (steps)", "0".into()));

@@ -49,6 +49,10 @@ pub fn build(model: &Model) -> World {
     p.num_solver_iterations = i.substeps as usize;
     p.num_internal_pgs_iterations = i.pgs_iterations as usize;
     p.num_internal_stabilization_iterations = i.stabilization_iterations as usize;
+    if let Some(d) = i.prediction_distance_m {
+        // The length unit is 1 m, so the normalised distance is the distance in metres.
+        p.normalized_prediction_distance = d;
+    }
     p.friction_model = match i.friction_model {
         FrictionModel::Coulomb => rapier3d_f64::dynamics::FrictionModel::Coulomb,
         FrictionModel::Simplified => rapier3d_f64::dynamics::FrictionModel::Simplified,

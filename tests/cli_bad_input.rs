@@ -150,3 +150,33 @@ fn missing_file_is_bad_input() {
         String::from_utf8_lossy(&out.stderr).contains("/nonexistent/x.yaml: cannot read the file")
     );
 }
+
+#[test]
+fn prediction_distance_must_be_a_positive_length() {
+    let dir = tempfile::tempdir().unwrap();
+    let (code, err) = check(
+        dir.path(),
+        "pred.yaml",
+        &(good() + "integrator:\n  prediction_distance: 0 mm\n"),
+    );
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("pred.yaml:")
+            && err.contains("integrator.prediction_distance")
+            && err.contains("above 0 and at most 1 m"),
+        "{err}"
+    );
+    let (code, err) = check(
+        dir.path(),
+        "pred-unit.yaml",
+        &(good() + "integrator:\n  prediction_distance: 30 mph\n"),
+    );
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("prediction_distance"), "{err}");
+    let (code, err) = check(
+        dir.path(),
+        "pred-ok.yaml",
+        &(good() + "integrator:\n  prediction_distance: 30 mm\n"),
+    );
+    assert_eq!(code, 0, "{err}");
+}

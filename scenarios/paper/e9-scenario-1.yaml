@@ -42,13 +42,16 @@ contact:
 # 100 members of Scenarios 2 and 4 (26–42 mph): at 300 Hz / 4 PGS 33 members exceed 10 mm of penetration
 # (a light upper arm pressed into the ground by the trunk through the shoulder, a shank driven into the
 # other by the bumper, segments into the car); 1000 Hz / 4 PGS: 20 (segment–segment only); 1000 Hz /
-# 8 PGS: none (worst 9.5 mm). See README "Status and known limits".
+# 8 PGS: none (worst 9.5 mm). Speculative contacts from 30 mm (rapier's 20 mm is barely above the car's
+# 18.3-20.1 mm of travel per step at 41-45 mph, and at 41-43 mph the first contact was then solved one step
+# late, 18.4 mm into a thigh, in every member of Scenarios 1 and 3). See README "Status and known limits".
 integrator:
   dt: 1 ms
   substeps: 4
   pgs_iterations: 8
   contact_frequency: 1000
   contact_damping_ratio: 1
+  prediction_distance: 30 mm
   duration: 20 s            # rest normally comes at 2–5 s; the cap only ends a creeping run
 record:
   pose_every: 10            # poses every 10 ms; contacts every step

@@ -377,14 +377,13 @@ fn rear_strike_head_hits_hood_or_windshield() {
     assert!(fails.is_empty(), "{fails:#?}");
 }
 
-/// Measured (full 1240-run sweep, shipped settings): 202 members exceed 10 mm, worst 34.3 / 36.2 / 33.6 /
-/// 38.8 mm in S1–S4, every worst case a penetration (joint gaps ≤ 4.8 mm): a light upper arm pinned under the
-/// sliding torso sits 20–29 mm in the ground for 10–25 ms at 4–6 m/s (e.g. `e9-s2__speed=45mph__m04` at
-/// t = 2.74 s); in the 45 mph side strikes a 12.8 mm shank–shank overlap at impact. In this test's 140 runs
-/// 17 members exceed 10 mm. More PGS iterations reduce but do not remove it (impact-probe.md; issue-4 notes:
-/// 4×8 still 20.9 mm in a 40 mph landing). The target stays 10 mm; the test is ignored, not loosened.
+/// This test's 140 members (shipped settings: 1000 Hz contacts, 8 PGS, speculative contacts from 30 mm):
+/// none over 10 mm, worst 9.47 mm. The full 1240-member sweep still has 69 members over 10 mm (5.6 %; worst
+/// 17.1 mm, `e9-s4__speed=29mph__m02`): 42 segment–segment (a shank driven into the other by the bumper,
+/// feet crossing), 20 into the car, 7 into the ground. At the dummy scenarios' 300 Hz / 4 PGS it was 202
+/// members, worst 38.8 mm (a light upper arm loaded by the trunk through the shoulder, pressed into the
+/// ground). The target stays 10 mm for every member; the issue-5 note gives the sweep's figures.
 #[test]
-#[ignore = "misses: 17 of 140 members exceed 10 mm (worst ≈ 39 mm, an arm pinned between torso and ground); see the doc comment"]
 fn solver_health_within_10_mm() {
     let keys = [
         "max_joint_gap_m",

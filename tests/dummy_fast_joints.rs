@@ -4,6 +4,8 @@
 //! explicit torques. Covers lying, standing, launched and vehicle-impact runs. Also prints which spring axes
 //! are explicit (`DummyModel::explicit_springs`) for three dummies, with their c·dt/I and k·dt²/I.
 
+mod common;
+
 use pedimpact::trace::{BodyState, Event, Metric, RunHeader, RunObserver, RunStatus, StepRecord};
 use pedimpact::{model, run, scenario};
 use std::path::Path;
@@ -242,17 +244,5 @@ fn dummy_runs_give_the_same_bytes_for_one_and_two_threads() {
         o
     };
     let (a, b) = (out("a", "1"), out("b", "2"));
-    let mut names: Vec<_> = std::fs::read_dir(&a)
-        .unwrap()
-        .map(|e| e.unwrap().file_name())
-        .collect();
-    names.sort();
-    assert_eq!(names.len(), 5 + 2, "five logs and two summaries: {names:?}");
-    for n in &names {
-        let (x, y) = (
-            std::fs::read(a.join(n)).unwrap(),
-            std::fs::read(b.join(n)).unwrap(),
-        );
-        assert!(x == y, "{n:?} differs between --jobs 1 and --jobs 2");
-    }
+    common::assert_same_files(&a, &b, 5 + 2, "--jobs 1 and --jobs 2");
 }

@@ -344,44 +344,31 @@ fn free_fall_energy_never_grows() {
 /// The lying poses rest every segment on the ground as closely as the joint ranges allow, and none below it:
 /// on the back the head, forearms and heels touch (≤ 3 mm), the rest within 50 mm (the neck: 43 mm between
 /// a thick trunk and head); every joint angle stays inside its range.
+/// The segments that rest on the ground (within 3 mm) in every lying pose.
+const TOUCHING: [&str; 7] = [
+    "head",
+    "forearm_left",
+    "forearm_right",
+    "foot_left",
+    "foot_right",
+    "upper_torso",
+    "pelvis",
+];
+
 #[test]
 fn lying_poses_rest_every_segment_on_the_ground() {
     for (text, touching) in [
         (
             "pedestrian: {model: dummy, pose: lying_back}\n",
-            &[
-                "head",
-                "forearm_left",
-                "forearm_right",
-                "foot_left",
-                "foot_right",
-                "upper_torso",
-                "pelvis",
-            ][..],
+            &TOUCHING[..],
         ),
         (
             "pedestrian: {model: dummy, pose: lying_back, height: 5.83 ft, mass: 49 lb}\n",
-            &[
-                "head",
-                "forearm_left",
-                "forearm_right",
-                "foot_left",
-                "foot_right",
-                "upper_torso",
-                "pelvis",
-            ][..],
+            &TOUCHING[..],
         ),
         (
             "pedestrian: {model: dummy, pose: lying_front}\n",
-            &[
-                "head",
-                "forearm_left",
-                "forearm_right",
-                "foot_left",
-                "foot_right",
-                "upper_torso",
-                "pelvis",
-            ][..],
+            &TOUCHING[..],
         ),
     ] {
         let m = model_of(text);

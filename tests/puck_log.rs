@@ -2,6 +2,8 @@
 //! (m·Δv − m·g·Δt over the landing), the solver used exactly the scenario's coefficients, and the same
 //! input gives byte-identical logs whatever the thread count.
 
+mod common;
+
 use pedimpact::log::read_log;
 use std::path::Path;
 use std::process::Command;
@@ -126,19 +128,7 @@ fn same_input_same_bytes_for_one_and_two_threads() {
         "--jobs",
         "2",
     ]);
-    let mut names: Vec<_> = std::fs::read_dir(&a)
-        .unwrap()
-        .map(|e| e.unwrap().file_name())
-        .collect();
-    names.sort();
-    assert_eq!(names.len(), 5 + 2, "five logs and two summaries: {names:?}");
-    for n in &names {
-        let (x, y) = (
-            std::fs::read(a.join(n)).unwrap(),
-            std::fs::read(b.join(n)).unwrap(),
-        );
-        assert!(x == y, "{n:?} differs between --jobs 1 and --jobs 2");
-    }
+    let names = common::assert_same_files(&a, &b, 5 + 2, "--jobs 1 and --jobs 2");
     // And every log reads back whole.
     for n in names
         .iter()

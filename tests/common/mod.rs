@@ -1,5 +1,5 @@
-//! Helpers shared by the closed-form tests: run a shipped scenario through the library and read its
-//! summary rows.
+//! Helpers shared by the integration tests: run a shipped scenario through the library and read its
+//! summary rows; compare two batch folders byte for byte.
 #![allow(dead_code)]
 
 use pedimpact::batch::{self, BatchOptions, RunResult};
@@ -77,4 +77,23 @@ pub fn e8_worst_searle_pct(results: &[RunResult], label: &str) -> f64 {
         worst = worst.max(e.abs());
     }
     worst
+}
+
+/// Asserts that folders `a` and `b` hold the same `count` file names with identical bytes (`what`: the two
+/// ways they were made, for the message). Returns the names, sorted.
+pub fn assert_same_files(a: &Path, b: &Path, count: usize, what: &str) -> Vec<std::ffi::OsString> {
+    let mut names: Vec<_> = std::fs::read_dir(a)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    names.sort();
+    assert_eq!(names.len(), count, "expected {count} files: {names:?}");
+    for n in &names {
+        let (x, y) = (
+            std::fs::read(a.join(n)).unwrap(),
+            std::fs::read(b.join(n)).unwrap(),
+        );
+        assert!(x == y, "{n:?} differs between {what}");
+    }
+    names
 }

@@ -44,7 +44,8 @@ contact:
 # other by the bumper, segments into the car); 1000 Hz / 4 PGS: 20 (segment–segment only); 1000 Hz /
 # 8 PGS: none (worst 9.5 mm). Speculative contacts from 30 mm (rapier's 20 mm is barely above the car's
 # 18.3-20.1 mm of travel per step at 41-45 mph, and at 41-43 mph the first contact was then solved one step
-# late, 18.4 mm into a thigh, in every member of Scenarios 1 and 3). See README "Status and known limits".
+# late, 18.4 mm into a thigh, in every member of Scenarios 1 and 3). Full sweep at these settings: 69 of
+# 1240 members still exceed 10 mm (worst 17.1 mm, a leg driven into the other). See README "Status".
 integrator:
   dt: 1 ms
   substeps: 4

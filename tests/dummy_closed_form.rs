@@ -3,7 +3,7 @@
 //! a target tighter than Virtual CRASH's published dummy agreement (issue 4).
 
 mod common;
-use common::{e8_worst_searle_pct, fit, metric, param, pct, G, MPH};
+use common::{e8_worst_searle_pct, fit, launch_closed_form, metric, param, pct, G, MPH};
 use pedimpact::batch::RunResult;
 
 /// Runs a shipped dummy scenario; every run must come to rest with its solver health unflagged.
@@ -91,23 +91,16 @@ fn e3_e7() -> (f64, f64, f64) {
     assert_eq!(results.len(), 17);
     let v = 30.0 * MPH;
     let mu: f64 = 0.6;
-    let boundary = (1.0 / mu).atan();
     let mut w7 = 0.0f64;
     let (mut dvz, mut dvx, mut searle_x, mut travel) = (vec![], vec![], vec![], vec![]);
     let (mut kin_z, mut kin_x) = (vec![], vec![]);
     for r in &results {
         let th = param(r, "launch.angle");
-        let ta = 2.0 * v * th.sin() / G;
-        let da = 2.0 * v * v * th.sin() * th.cos() / G;
-        let d48 = if th < boundary {
-            v * v * (th.cos() + mu * th.sin()).powi(2) / (2.0 * G * mu)
-        } else {
-            da
-        };
+        let cf = launch_closed_form(v, th, mu);
         let (e3, e4, e7) = (
-            pct(metric(r, "airborne_time_s"), ta),
-            pct(metric(r, "airborne_distance_m"), da),
-            pct(metric(r, "total_travel_m"), d48),
+            pct(metric(r, "airborne_time_s"), cf.airborne_time_s),
+            pct(metric(r, "airborne_distance_m"), cf.airborne_distance_m),
+            pct(metric(r, "total_travel_m"), cf.total_travel_m),
         );
         // E5 on the ground's impulse over the landing (Δv_z + g·T, see `measure.rs`): the quantity of the
         // impulsive closed form; the kinematic Δv_z (gravity's share g·T included) is printed alongside.
@@ -127,7 +120,7 @@ fn e3_e7() -> (f64, f64, f64) {
             kin_z.push(zk);
             kin_x.push(x);
         }
-        if th < boundary {
+        if cf.below_boundary {
             searle_x.push((th.cos() + mu * th.sin()).powi(2));
             travel.push(metric(r, "total_travel_m"));
         }

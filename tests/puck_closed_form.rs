@@ -53,22 +53,15 @@ fn e3_to_e7_launches() {
     assert_eq!(results.len(), 17);
     let v = 30.0 * MPH;
     let mu: f64 = 0.6;
-    let boundary = (1.0 / mu).atan();
     let (mut w3, mut w4, mut w7) = (0.0f64, 0.0f64, 0.0f64);
     let (mut dvz, mut dvx, mut searle_x, mut travel) = (vec![], vec![], vec![], vec![]);
     for r in &results {
         let th = param(r, "launch.angle");
-        let ta = 2.0 * v * th.sin() / G;
-        let da = 2.0 * v * v * th.sin() * th.cos() / G;
-        let d48 = if th < boundary {
-            v * v * (th.cos() + mu * th.sin()).powi(2) / (2.0 * G * mu)
-        } else {
-            da
-        };
+        let cf = launch_closed_form(v, th, mu);
         let (e3, e4, e7) = (
-            pct(metric(r, "airborne_time_s"), ta),
-            pct(metric(r, "airborne_distance_m"), da),
-            pct(metric(r, "total_travel_m"), d48),
+            pct(metric(r, "airborne_time_s"), cf.airborne_time_s),
+            pct(metric(r, "airborne_distance_m"), cf.airborne_distance_m),
+            pct(metric(r, "total_travel_m"), cf.total_travel_m),
         );
         eprintln!(
             "θ {:4.1}°: t_a {e3:+.4} %, D_a {e4:+.4} %, D_total {e7:+.4} %",
@@ -77,7 +70,7 @@ fn e3_to_e7_launches() {
         w3 = w3.max(e3.abs());
         w4 = w4.max(e4.abs());
         w7 = w7.max(e7.abs());
-        if th < boundary {
+        if cf.below_boundary {
             dvz.push(metric(r, "landing_dvz_mps"));
             dvx.push(metric(r, "landing_dvx_mps"));
             searle_x.push((th.cos() + mu * th.sin()).powi(2));

@@ -97,3 +97,30 @@ pub fn assert_same_files(a: &Path, b: &Path, count: usize, what: &str) -> Vec<st
     }
     names
 }
+
+/// The closed forms of a launch from ground height at speed `v` (m/s) and angle `theta` (rad) onto ground
+/// of friction `mu` (SPEC §2): airborne time 2v·sinθ/g (E3), airborne distance 2v²·sinθ·cosθ/g (E4) and
+/// total travel, eq. 48 (E7): Searle's v²(cosθ + mu·sinθ)²/(2g·mu) below θ̃ = atan(1/mu), the airborne
+/// distance above (the landing then stops the horizontal motion).
+pub struct LaunchClosedForm {
+    pub airborne_time_s: f64,
+    pub airborne_distance_m: f64,
+    pub total_travel_m: f64,
+    /// θ < θ̃: the landing leaves v_x ≥ 0 and the travel is Searle's (the E6 fit's range).
+    pub below_boundary: bool,
+}
+
+pub fn launch_closed_form(v: f64, theta: f64, mu: f64) -> LaunchClosedForm {
+    let below_boundary = theta < (1.0 / mu).atan();
+    let airborne_distance_m = 2.0 * v * v * theta.sin() * theta.cos() / G;
+    LaunchClosedForm {
+        airborne_time_s: 2.0 * v * theta.sin() / G,
+        airborne_distance_m,
+        total_travel_m: if below_boundary {
+            v * v * (theta.cos() + mu * theta.sin()).powi(2) / (2.0 * G * mu)
+        } else {
+            airborne_distance_m
+        },
+        below_boundary,
+    }
+}

@@ -3,11 +3,10 @@
 //! solver health, no log), and the wall time of one complete E7 dummy run (30° launch at 30 mph, launch to
 //! rest) from the shipped scenario. Plain `std::time::Instant`, best and median of several repetitions.
 //!
-//! Every case runs in three variants, repetitions alternating (rotating which goes first) so all see the
-//! same machine load: A the reference (every joint-limit row at every step, a motor row on every spring axis),
-//! B limit rows only near the limits (`DummyModel::dynamic_limits`, shipped; bit-identical to A), C = B plus
-//! explicit spring torques where stable (`DummyModel::explicit_springs`, an experiment, off by default).
-//! The last columns are the ratios of the medians to A's.
+//! Every case runs in two variants, repetitions alternating (rotating which goes first) so both see the
+//! same machine load: A the reference (every joint-limit row at every step), B limit rows only near the
+//! limits (`DummyModel::dynamic_limits`, shipped; bit-identical to A). The last column is the ratio of the
+//! medians B/A.
 
 use pedimpact::{model, run, scenario, world};
 use std::path::Path;
@@ -27,18 +26,17 @@ fn scenario_model(file: &str, run_filter: &str) -> model::Model {
     model::compile(r)
 }
 
-/// The variants: (dynamic limits, explicit springs).
-const VARIANTS: [(bool, bool); N] = [(false, false), (true, false), (true, true)];
-const N: usize = 3;
+/// The variants: dynamic limits off (A) and on (B).
+const VARIANTS: [bool; N] = [false, true];
+const N: usize = 2;
 
 fn variants(m: &model::Model) -> Vec<model::Model> {
     VARIANTS
         .iter()
-        .map(|&(l, s)| {
+        .map(|&l| {
             let mut v = m.clone();
             if let model::PedestrianModel::Dummy(d) = &mut v.pedestrian {
                 d.dynamic_limits = l;
-                d.explicit_springs = s;
             }
             v
         })
@@ -50,7 +48,7 @@ fn stats(mut xs: Vec<f64>) -> (f64, f64) {
     (xs[xs.len() - 1], xs[xs.len() / 2])
 }
 
-/// Runs `f` on both variants, alternating (and alternating which goes first), REPS times each; returns the
+/// Runs `f` on every variant, alternating (and alternating which goes first), REPS times each; returns the
 /// samples per variant.
 fn alternate<T>(m: &model::Model, mut f: impl FnMut(&model::Model) -> T) -> [Vec<T>; N] {
     let vs = variants(m);
@@ -85,12 +83,13 @@ fn main() {
     println!(
         "pedimpact dummy benchmark: 1 thread, release, {REPS} repetitions per variant, alternating"
     );
-    println!("variants: A reference (every limit row, a motor row on every spring axis), B limit rows only near");
-    println!("the limits (shipped, bit-identical to A), C = B + explicit spring torques where stable (experiment,");
-    println!("off by default); best and median; ratios of medians B/A and C/A");
     println!(
-        "{:<54} {:>5} {:>17} {:>17} {:>17} {:>6} {:>6}",
-        "case", "steps", "A best / med", "B best / med", "C best / med", "B/A", "C/A"
+        "variants: A reference (every limit row at every step), B limit rows only near the limits"
+    );
+    println!("(shipped, bit-identical to A); best and median; ratio of medians B/A");
+    println!(
+        "{:<54} {:>5} {:>17} {:>17} {:>6}",
+        "case", "steps", "A best / med", "B best / med", "B/A"
     );
     let bare = |steps: usize| {
         move |m: &model::Model| {

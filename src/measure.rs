@@ -308,25 +308,32 @@ impl Measurements {
         // A body is still when it is slower than the rest speed now, or on average over the last
         // REST_WINDOW_STEPS steps: a light segment pinned at rest between stiff contacts and joints can sit in
         // a solver limit cycle (seen: the neck, period 3 steps, ±0.02 m/s, no net motion) forever.
-        let positions: Vec<[f64; 3]> = self
-            .pedestrian
-            .iter()
-            .map(|&b| states[b as usize].pose.translation_m)
-            .collect();
         let window = (self.recent_positions.len() == REST_WINDOW_STEPS)
             .then(|| self.recent_positions.front().expect("full window"));
         let span = REST_WINDOW_STEPS as f64 * self.dt;
         let still = self.pedestrian.iter().enumerate().all(|(k, &b)| {
-            let v = states[b as usize].linvel_mps;
+            let (v, p) = (
+                states[b as usize].linvel_mps,
+                states[b as usize].pose.translation_m,
+            );
             let now = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt() < self.rest_speed;
             now || window.is_some_and(|old| {
-                let d = [0, 1, 2].map(|i| positions[k][i] - old[k][i]);
+                let d = [0, 1, 2].map(|i| p[i] - old[k][i]);
                 (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt() < self.rest_speed * span
             })
         });
-        if self.recent_positions.len() == REST_WINDOW_STEPS {
-            self.recent_positions.pop_front();
-        }
+        // Reuse the oldest entry's buffer: no allocation per step once the window is full.
+        let mut positions = if self.recent_positions.len() == REST_WINDOW_STEPS {
+            self.recent_positions.pop_front().expect("full window")
+        } else {
+            Vec::with_capacity(self.pedestrian.len())
+        };
+        positions.clear();
+        positions.extend(
+            self.pedestrian
+                .iter()
+                .map(|&b| states[b as usize].pose.translation_m),
+        );
         self.recent_positions.push_back(positions);
         if still {
             let since = *self.rest_since.get_or_insert(time_s);

@@ -33,7 +33,7 @@ impl World {
     /// then `physics.step()`. Everything that steps a world with a dummy goes through here.
     pub fn step_physics(&mut self) {
         if let Some(d) = self.dummy.as_mut() {
-            d.before_step(&mut self.physics, &self.handles);
+            d.before_step(&mut self.physics);
         }
         self.physics.step();
     }

@@ -1,8 +1,7 @@
 //! The dummy's joint-limit speed-up is exact: a run with limit rows only near the limits
 //! (`DummyModel::dynamic_limits`, the default) is bit-identical, step by step and in every metric, to the
-//! reference run that gives rapier every limit row at every step, with the springs as motor rows or as
-//! explicit torques. Covers lying, standing, launched and vehicle-impact runs. Also prints which spring axes
-//! are explicit (`DummyModel::explicit_springs`) for three dummies, with their c·dt/I and k·dt²/I.
+//! reference run that gives rapier every limit row at every step. Covers lying, standing, launched and
+//! vehicle-impact runs.
 
 mod common;
 
@@ -53,11 +52,10 @@ impl RunObserver for Bits {
     }
 }
 
-fn run_bits(m: &model::Model, dynamic_limits: bool, explicit_springs: bool) -> (Bits, u64) {
+fn run_bits(m: &model::Model, dynamic_limits: bool) -> (Bits, u64) {
     let mut m = m.clone();
     if let model::PedestrianModel::Dummy(d) = &mut m.pedestrian {
         d.dynamic_limits = dynamic_limits;
-        d.explicit_springs = explicit_springs;
     }
     let mut b = Bits::default();
     let o = run::simulate(&m, &mut b).expect("run");
@@ -105,31 +103,21 @@ fn mean_limit_rows(m: &model::Model, steps: usize) -> (f64, f64) {
 }
 
 fn check(name: &str, m: &model::Model) {
-    // Both spring modes; the limit-miss sentinel must stay at zero.
-    let mut dm = m.clone();
-    for springs in [false, true] {
-        if let model::PedestrianModel::Dummy(d) = &mut dm.pedestrian {
-            d.explicit_springs = springs;
-        }
-        let (rows, changes) = mean_limit_rows(&dm, 2000);
-        eprintln!(
-            "{name} (explicit springs {springs}): mean limit rows {rows:.1} of 27 over 2000 steps, \
-             set changed in {:.1} % of steps",
-            100.0 * changes
-        );
+    // The limit-miss sentinel must stay at zero.
+    let (rows, changes) = mean_limit_rows(m, 2000);
+    eprintln!(
+        "{name}: mean limit rows {rows:.1} of 27 over 2000 steps, set changed in {:.1} % of steps",
+        100.0 * changes
+    );
+    let (a, steps_a) = run_bits(m, false);
+    let (b, steps_b) = run_bits(m, true);
+    eprintln!("{name}: {steps_a} steps");
+    assert_eq!(steps_a, steps_b, "{name}: step count");
+    assert_eq!(a.1, b.1, "{name}: events, status or metrics differ");
+    if let Some(i) = a.0.iter().zip(&b.0).position(|(x, y)| x != y) {
+        panic!("{name}: state word {i} differs");
     }
-    // With motor rows on every axis, and with the explicit springs.
-    for springs in [false, true] {
-        let (a, steps_a) = run_bits(m, false, springs);
-        let (b, steps_b) = run_bits(m, true, springs);
-        eprintln!("{name} (explicit springs {springs}): {steps_a} steps");
-        assert_eq!(steps_a, steps_b, "{name}: step count");
-        assert_eq!(a.1, b.1, "{name}: events, status or metrics differ");
-        if let Some(i) = a.0.iter().zip(&b.0).position(|(x, y)| x != y) {
-            panic!("{name}: state word {i} differs");
-        }
-        assert_eq!(a.0.len(), b.0.len(), "{name}: record length");
-    }
+    assert_eq!(a.0.len(), b.0.len(), "{name}: record length");
 }
 
 #[test]
@@ -171,56 +159,6 @@ fn dynamic_limits_are_bit_identical_to_all_limit_rows() {
         }) {
             check(&r.run_id, &model::compile(r));
         }
-    }
-}
-
-#[test]
-fn explicit_spring_axes_per_dummy() {
-    for text in [
-        "pedestrian: {model: dummy}\n",
-        "pedestrian: {model: dummy, height: 5.83 ft, mass: 49 lb}\n",
-        "pedestrian: {model: dummy, joint_stiffness: 200, joint_damping: 5}\n",
-    ] {
-        let m = inline(text);
-        let w = pedimpact::world::build(&m);
-        let d = w.dummy.as_ref().unwrap();
-        let n: u32 = d.springs.iter().map(|s| s.axes.count_ones()).sum();
-        let detail: Vec<String> = d
-            .springs
-            .iter()
-            .zip(pedimpact::dummy::joints::JOINTS.iter())
-            .map(|(s, j)| format!("{}:{:03b}", j.name, s.axes))
-            .collect();
-        eprintln!(
-            "{text:?}: {n} of 27 free axes explicit ({})",
-            detail.join(" ")
-        );
-        let model::PedestrianModel::Dummy(dm) = &m.pedestrian else {
-            unreachable!()
-        };
-        let mut xs = Vec::new();
-        for jm in &dm.joints {
-            let def = &pedimpact::dummy::joints::JOINTS[jm.index];
-            let fr = def.frame_rotation_xyzw();
-            let rj = rapier3d_f64::math::Rotation::from_xyzw(fr[0], fr[1], fr[2], fr[3]);
-            for i in 0..def.dofs() {
-                let inertia = pedimpact::dummy::build::axis_inertia_lower_bound(
-                    def.kind,
-                    rj,
-                    &dm.body.segments[jm.parent],
-                    &dm.body.segments[jm.child],
-                    i,
-                );
-                xs.push(format!(
-                    "{}{i} I {:.2e} c·dt/I {:.3} k·dt²/I {:.1e}",
-                    def.name,
-                    inertia,
-                    jm.damping_nms_per_rad * m.integrator.dt_s / inertia,
-                    jm.stiffness_nm_per_rad * m.integrator.dt_s.powi(2) / inertia
-                ));
-            }
-        }
-        eprintln!("  {}", xs.join("\n  "));
     }
 }
 

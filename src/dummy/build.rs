@@ -39,66 +39,6 @@ pub struct DummyWorld {
     /// Steps that began with an axis past its limit while rapier did not have its limit row (the margin
     /// was too small for the step before; the row is back from this step on). Expected 0.
     pub limit_misses: u64,
-    /// Per joint (order of `joints`): the spring-dampers applied as explicit torques.
-    pub springs: Vec<ExplicitSpring>,
-}
-
-/// The free axes of one joint whose spring-damper is an explicit torque pair (the others have a motor row).
-#[derive(Clone, Debug)]
-pub struct ExplicitSpring {
-    /// Bit i: free axis i is explicit.
-    pub axes: u8,
-    pub stiffness_nm_per_rad: f64,
-    pub damping_nms_per_rad: f64,
-    /// rapier's motor reading of the initial pose, rad (the spring's rest angle).
-    pub target_rad: [f64; 3],
-}
-
-/// Largest c·dt/I and k·dt²/I (I: a lower bound of the axis' effective inertia) for which a spring-damper
-/// is applied explicitly (only with [`super::DummyModel::explicit_springs`], off by default): the explicit
-/// step's damping factor 1 − c·dt/I is then stable and within x²/(1 + x) ≤ 3.3 % (x = c·dt/I) of the
-/// implicit 1/(1 + x), and the spring's ω·dt ≤ 0.1 (frequency error ≈ (ω·dt)²/24 ≤ 0.04 %; its energy
-/// oscillates by up to ≈ ω·dt/2 of the spring energy instead of decaying like rapier's implicit motor's).
-pub const EXPLICIT_DAMPING_MAX: f64 = 0.2;
-pub const EXPLICIT_STIFFNESS_MAX: f64 = 0.01;
-
-/// A lower bound of the effective inertia of free axis `i` of a joint for a torque pair (equal and opposite
-/// torques about the axis on parent and child), kg·m²: the parent's inertia about the axis (fixed in the
-/// parent) in parallel with the child's about it, both about their centres of mass (the joint's pin only adds
-/// inertia). The child's: about the same axis for a revolute joint (its locked axes keep the flexion axis
-/// fixed in the child too); its smallest principal inertia for a spherical joint (any orientation).
-pub fn axis_inertia_lower_bound(
-    kind: JointKind,
-    frame: Rotation,
-    parent: &super::anthropometry::Segment,
-    child: &super::anthropometry::Segment,
-    i: usize,
-) -> f64 {
-    let a = frame * UNIT[i];
-    let about = |s: &super::anthropometry::Segment| {
-        a.x * a.x / s.inertia_kg_m2[0]
-            + a.y * a.y / s.inertia_kg_m2[1]
-            + a.z * a.z / s.inertia_kg_m2[2]
-    };
-    let inv2 = match kind {
-        JointKind::Revolute => about(child),
-        JointKind::Spherical => {
-            1.0 / child
-                .inertia_kg_m2
-                .iter()
-                .copied()
-                .fold(f64::INFINITY, f64::min)
-        }
-    };
-    1.0 / (about(parent) + inv2)
-}
-
-/// Whether a spring-damper (k, c) on an axis whose effective inertia is at least `inertia_kg_m2` can be an
-/// explicit torque at step `dt_s`.
-pub fn explicit_spring_ok(k: f64, c: f64, dt_s: f64, inertia_kg_m2: f64) -> bool {
-    inertia_kg_m2 > 0.0
-        && c * dt_s / inertia_kg_m2 <= EXPLICIT_DAMPING_MAX
-        && k * dt_s * dt_s / inertia_kg_m2 <= EXPLICIT_STIFFNESS_MAX
 }
 
 /// The limits of one joint's free angular axes and which of them are given to rapier.
@@ -118,7 +58,6 @@ pub const LIMIT_MARGIN_RAD: f64 = 5.0 * std::f64::consts::PI / 180.0;
 pub const LIMIT_REACH_STEPS: f64 = 3.0;
 
 const ANG_AXES: [JointAxis; 3] = [JointAxis::AngX, JointAxis::AngY, JointAxis::AngZ];
-const UNIT: [Vector; 3] = [Vector::X, Vector::Y, Vector::Z];
 
 fn v(a: [f64; 3]) -> Vector {
     Vector::new(a[0], a[1], a[2])
@@ -229,8 +168,6 @@ pub fn insert(
 
     let mut joints = Vec::new();
     let mut limits = Vec::new();
-    let mut springs = Vec::new();
-    let dt = physics.integration_parameters.dt;
     for jm in &model.joints {
         let def = &JOINTS[jm.index];
         let (p, c) = (&body.segments[jm.parent], &body.segments[jm.child]);
@@ -252,17 +189,8 @@ pub fn insert(
             .contacts_enabled(false);
         let axes = ANG_AXES;
         let (k, d) = (jm.stiffness_nm_per_rad, jm.damping_nms_per_rad);
-        let mut explicit = 0u8;
         for (i, axis) in axes.iter().enumerate().take(def.dofs()) {
             b = b.limits(*axis, jm.limits_rad[i]);
-            let inertia = axis_inertia_lower_bound(def.kind, rj, p, c, i);
-            if model.explicit_springs
-                && (k > 0.0 || d > 0.0)
-                && explicit_spring_ok(k, d, dt, inertia)
-            {
-                explicit |= 1 << i;
-                continue;
-            }
             // A motor with zero gains would be a rigid velocity lock in rapier: no motor at all for k = c = 0.
             if k > 0.0 || d > 0.0 {
                 b = b.motor_model(*axis, MotorModel::ForceBased).motor_position(
@@ -273,12 +201,6 @@ pub fn insert(
                 );
             }
         }
-        springs.push(ExplicitSpring {
-            axes: explicit,
-            stiffness_nm_per_rad: k,
-            damping_nms_per_rad: d,
-            target_rad: jm.spring_target_rad,
-        });
         limits.push(JointLimitState {
             dofs: def.dofs(),
             limits_rad: jm.limits_rad,
@@ -321,7 +243,6 @@ pub fn insert(
         limits,
         dynamic_limits: model.dynamic_limits,
         limit_misses: 0,
-        springs,
     }
 }
 
@@ -334,8 +255,7 @@ impl DummyWorld {
     /// than [`LIMIT_MARGIN_RAD`] + [`LIMIT_REACH_STEPS`] · |ω₂ − ω₁| · dt inside its range (the joint's
     /// whole relative angular speed, not only the axis' share). A pure function of the state: deterministic.
     /// tests/dummy_fast_joints.rs checks runs bit for bit against giving rapier every limit row.
-    pub fn before_step(&mut self, physics: &mut PhysicsWorld, handles: &[RigidBodyHandle]) {
-        self.apply_springs(physics, handles);
+    pub fn before_step(&mut self, physics: &mut PhysicsWorld) {
         if !self.dynamic_limits {
             return;
         }
@@ -375,45 +295,6 @@ impl DummyWorld {
                 }
             }
             st.enabled = want;
-        }
-    }
-
-    /// Sets the explicit spring-damper torques of the step (replacing last step's): on every explicit axis
-    /// i of a joint, τ = −k·(θᵢ − θ₀ᵢ) − c·aᵢ·(ω₂ − ω₁) with θᵢ rapier's motor reading (2·asin qᵢ of the
-    /// relative rotation of the joint frames) and aᵢ the parent frame's axis i in the world; τ·aᵢ on the
-    /// child, −τ·aᵢ on the parent. The torque is held over the step's substeps (rapier's user torque).
-    fn apply_springs(&self, physics: &mut PhysicsWorld, handles: &[RigidBodyHandle]) {
-        if self.springs.iter().all(|s| s.axes == 0) {
-            return;
-        }
-        for &b in &self.segments {
-            physics.bodies[handles[b as usize]].reset_torques(false);
-        }
-        for (h, s) in self.joints.iter().zip(&self.springs) {
-            if s.axes == 0 {
-                continue;
-            }
-            let Some(j) = physics.impulse_joints.get(*h) else {
-                continue;
-            };
-            let (h1, h2) = (j.body1(), j.body2());
-            let (b1, b2) = (&physics.bodies[h1], &physics.bodies[h2]);
-            let f1 = b1.position().rotation * j.data.local_frame1.rotation;
-            let f2 = b2.position().rotation * j.data.local_frame2.rotation;
-            let theta = super::pose::motor_angles(f1.inverse() * f2);
-            let w = b2.angvel() - b1.angvel();
-            let mut torque = Vector::ZERO;
-            for (i, th) in theta.iter().enumerate() {
-                if s.axes & (1 << i) == 0 {
-                    continue;
-                }
-                let a = f1 * UNIT[i];
-                let t = -s.stiffness_nm_per_rad * (th - s.target_rad[i])
-                    - s.damping_nms_per_rad * a.dot(w);
-                torque += a * t;
-            }
-            physics.bodies[h2].add_torque(torque, false);
-            physics.bodies[h1].add_torque(-torque, false);
         }
     }
 

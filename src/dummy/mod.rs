@@ -62,13 +62,6 @@ pub struct DummyModel {
     /// [`build::DummyWorld::before_step`]); `false` keeps every limit row at every step (the reference for
     /// the equivalence test and the benchmark). Default `true`.
     pub dynamic_limits: bool,
-    /// Apply a free axis' spring-damper as an explicit torque pair where the rule of
-    /// [`build::explicit_spring_ok`] allows it, instead of a rapier motor row. Default `false`: an
-    /// experiment, not shipped. Measured (benches/dummy.rs, variant C): 13 of 27 axes explicit on the default
-    /// dummy (none on the 49 lb one), only 3–6 % more steps/s, and it breaks the free-fall energy test
-    /// (E(t) − E(0) = +1.2e-5 J at k = 10: the explicit spring is not dissipative like rapier's implicit
-    /// motor) and moves E6 from +0.88 % to +1.21 %.
-    pub explicit_springs: bool,
 }
 
 impl DummyModel {
@@ -153,7 +146,6 @@ impl DummyModel {
             initial_poses: poses,
             support_until_contact,
             dynamic_limits: true,
-            explicit_springs: false,
         }
     }
 }

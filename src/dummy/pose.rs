@@ -52,6 +52,22 @@ pub fn limit_angles(q: Rotation) -> [f64; 3] {
     [q.x, q.y, q.z].map(|c| 2.0 * c.atan2(q.w))
 }
 
+/// (parent, child) segment index of every joint, in [`JOINTS`] order (segments in
+/// [`super::anthropometry::SEGMENT_NAMES`] order, as every [`Body`] lays them out). Looked up once: the
+/// forward kinematics runs thousands of times in [`rest_on_ground`].
+fn joint_segments() -> &'static [(usize, usize); 13] {
+    static TABLE: std::sync::OnceLock<[(usize, usize); 13]> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        let index = |name: &str| {
+            super::anthropometry::SEGMENT_NAMES
+                .iter()
+                .position(|n| *n == name)
+                .expect("joint segment")
+        };
+        std::array::from_fn(|j| (index(JOINTS[j].parent), index(JOINTS[j].child)))
+    })
+}
+
 /// Segment poses for the given joint angles (rapier axes, one triple per joint in [`JOINTS`] order), with
 /// the pelvis at the origin and the whole dummy turned by `root`.
 pub fn forward_kinematics(
@@ -66,16 +82,11 @@ pub fn forward_kinematics(
         translation: root * v(body.segments[pelvis].com_m),
         rotation: root,
     });
-    for (j, def) in JOINTS.iter().enumerate() {
-        let p = body.segment(def.parent).expect("parent segment");
-        let c = body.segment(def.child).expect("child segment");
+    for (j, (def, &(p, c))) in JOINTS.iter().zip(joint_segments()).enumerate() {
         let parent = out[p].expect("joint table is ordered parent before child");
-        let centre = v(body
-            .joint_centres
-            .iter()
-            .find(|(name, _)| *name == def.name)
-            .expect("joint centre")
-            .1);
+        let (name, centre) = body.joint_centres[j];
+        debug_assert_eq!(name, def.name, "joint centres are in joint-table order");
+        let centre = v(centre);
         let fr = def.frame_rotation_xyzw();
         let rj = Rotation::from_xyzw(fr[0], fr[1], fr[2], fr[3]);
         let q_c = parent.rotation * rj * joint_relative_rotation(joint_axes_rad[j]) * rj.inverse();
@@ -136,6 +147,8 @@ pub fn segment_lowest_z(segment: &super::anthropometry::Segment, p: &SegmentPose
 /// Angular grid of the search in [`rest_on_ground`], rad, and its margin inside each joint's range.
 const REST_SEARCH_STEP_RAD: f64 = 0.5 * PI_OVER_180;
 const REST_LIMIT_MARGIN_RAD: f64 = 2.0 * PI_OVER_180;
+/// Half-width of the search around the current angle after the first pass, rad.
+const REST_LOCAL_WINDOW_RAD: f64 = 10.0 * PI_OVER_180;
 const PI_OVER_180: f64 = std::f64::consts::PI / 180.0;
 
 /// Lays a lying dummy's trunk, limbs, neck, head and feet on the ground instead of holding them in the air.
@@ -147,8 +160,9 @@ const PI_OVER_180: f64 = std::f64::consts::PI / 180.0;
 /// `keep` about its flexion axis (within its range, 2° inside the limits) so that the ground clearance of
 /// every segment (its lowest point above the pelvis's, the pelvis being the root) is as small as possible
 /// with no segment below the ground: coordinate descent over the joints, parent before child, on the sum
-/// of squared clearances, a penetration weighing 1× in the first pass and up to 1000× in the last, so
-/// that a chain (hip, knee, ankle) can first settle as a whole and then be pushed out of the ground.
+/// of squared clearances, a penetration weighing 1× in the first pass (a scan of each joint's whole range)
+/// and up to 1000× in the last (scans within ±10° of the current angle), so that a chain (hip, knee, ankle)
+/// can first settle as a whole and then be pushed out of the ground.
 pub fn rest_on_ground(body: &Body, axes: &mut [[f64; 3]], root: Rotation, keep: &[bool]) {
     let pelvis = body.segment("pelvis").expect("pelvis");
     let cost = |axes: &[[f64; 3]], penalty: f64| {
@@ -167,13 +181,21 @@ pub fn rest_on_ground(body: &Body, axes: &mut [[f64; 3]], root: Rotation, keep: 
             })
             .sum::<f64>()
     };
-    for penalty in [1.0, 3.0, 10.0, 30.0, 100.0, 1000.0, 1000.0] {
+    for (pass, penalty) in [1.0, 3.0, 10.0, 30.0, 100.0, 1000.0, 1000.0]
+        .into_iter()
+        .enumerate()
+    {
         for (j, def) in JOINTS.iter().enumerate() {
             if keep[j] {
                 continue;
             }
             let [lo, hi] = def.limits_rad()[0];
-            let (lo, hi) = (lo + REST_LIMIT_MARGIN_RAD, hi - REST_LIMIT_MARGIN_RAD);
+            let (mut lo, mut hi) = (lo + REST_LIMIT_MARGIN_RAD, hi - REST_LIMIT_MARGIN_RAD);
+            // The first pass scans the whole range; the later ones only move the angle locally.
+            if pass > 0 {
+                lo = lo.max(axes[j][0] - REST_LOCAL_WINDOW_RAD);
+                hi = hi.min(axes[j][0] + REST_LOCAL_WINDOW_RAD);
+            }
             let mut best = (cost(axes, penalty), axes[j][0]);
             let try_angle = |a: f64, axes: &mut [[f64; 3]], best: &mut (f64, f64)| {
                 let current = axes[j][0];

@@ -39,6 +39,12 @@ impl World {
     }
 }
 
+/// Default speculative-contact distance of a vehicle run, in steps of the vehicle's travel (at least rapier's
+/// 0.02 m). rapier predicts contacts at most one step of relative travel ahead (soft CCD), and with no margin
+/// a first contact can be solved one step late: at 41–43 mph and 1 ms the car then entered a thigh by
+/// 18.4 mm. 1.5 steps is 30 mm at 45 mph. `integrator.prediction_distance` overrides it.
+pub const PREDICTION_STEPS_OF_TRAVEL: f64 = 1.5;
+
 /// Builds the world at t = 0.
 pub fn build(model: &Model) -> World {
     let mut physics = PhysicsWorld::new();
@@ -49,10 +55,12 @@ pub fn build(model: &Model) -> World {
     p.num_solver_iterations = i.substeps as usize;
     p.num_internal_pgs_iterations = i.pgs_iterations as usize;
     p.num_internal_stabilization_iterations = i.stabilization_iterations as usize;
-    if let Some(d) = i.prediction_distance_m {
-        // The length unit is 1 m, so the normalised distance is the distance in metres.
-        p.normalized_prediction_distance = d;
-    }
+    // The length unit is 1 m, so the normalised distance is the distance in metres.
+    p.normalized_prediction_distance = i.prediction_distance_m.unwrap_or_else(|| {
+        let vehicle_mps = model.vehicle.as_ref().map_or(0.0, |v| v.speed_mps);
+        p.normalized_prediction_distance
+            .max(PREDICTION_STEPS_OF_TRAVEL * vehicle_mps * i.dt_s)
+    });
     p.friction_model = match i.friction_model {
         FrictionModel::Coulomb => rapier3d_f64::dynamics::FrictionModel::Coulomb,
         FrictionModel::Simplified => rapier3d_f64::dynamics::FrictionModel::Simplified,

@@ -26,7 +26,10 @@
 //! - leaving the vehicle: the last step with a positive vehicle–pedestrian normal impulse (as
 //!   `separation_time_s`). There the COM relative to the vehicle's front reference point (bumper face at the
 //!   centre line): `separation_com_rel_x_m` (+ ahead of the bumper face), `separation_com_rel_y_m`
-//!   (+ left of the centre line), `separation_com_z_m` (height), and the COM speed `separation_com_speed_mps`.
+//!   (+ left of the centre line), `separation_com_z_m` (height), and the COM speed `separation_com_speed_mps`;
+//!   the COM in the world frame `separation_com_x_m`, `separation_com_y_m`, and, for runs at rest, the
+//!   horizontal distance from there to rest, `throw_from_separation_m` (Searle's s with launch height
+//!   `separation_com_z_m`: SPEC §2's general v = √(2 mu g (s − mu h)) / (cosθ + mu sinθ)).
 //! - outcome class (`outcome_class`, [`Outcome`]): `stays_on_vehicle` (2) if the pedestrian still has a
 //!   positive contact impulse with the vehicle in the run's last step; otherwise `carried_dropped` (1) if
 //!   it left the vehicle when the vehicle's speed had fallen below half its impact speed (it rode the
@@ -183,6 +186,8 @@ struct GroundContact {
 #[derive(Clone, Copy, Debug)]
 struct Leave {
     rel: [f64; 3],
+    /// COM, world frame, m.
+    com: [f64; 3],
     com_speed_mps: f64,
     vehicle_speed_mps: f64,
 }
@@ -387,6 +392,7 @@ impl ImpactMeasurements {
             let centre_y = rb.center_of_mass().y;
             self.leave = Some(Leave {
                 rel: [com[0] - front_x, com[1] - centre_y, com[2]],
+                com,
                 com_speed_mps: (vel[0] * vel[0] + vel[1] * vel[1] + vel[2] * vel[2]).sqrt(),
                 vehicle_speed_mps: rb.linvel().x,
             });
@@ -467,6 +473,12 @@ impl ImpactMeasurements {
             put("separation_com_rel_y_m", l.rel[1]);
             put("separation_com_z_m", l.rel[2]);
             put("separation_com_speed_mps", l.com_speed_mps);
+            put("separation_com_x_m", l.com[0]);
+            put("separation_com_y_m", l.com[1]);
+            if *status == RunStatus::Rest {
+                let (a, b) = (self.last_com[0] - l.com[0], self.last_com[1] - l.com[1]);
+                put("throw_from_separation_m", (a * a + b * b).sqrt());
+            }
         }
         put(
             "vehicle_contact_at_end",

@@ -69,6 +69,8 @@ pub struct IntegratorModel {
     pub contact_softness: Option<(f64, f64)>,
     /// Speculative-contact distance, m; None: rapier's default (0.02 m).
     pub prediction_distance_m: Option<f64>,
+    /// rapier's contact recycling (stale contact points while a pair moves less than 0.05 m).
+    pub contact_recycling: bool,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -157,6 +159,7 @@ pub fn compile(run: &RunSpec) -> Model {
                 (f, z) => Some((f.map(|f| f.si()).unwrap_or(30.0), z.unwrap_or(10.0))),
             },
             prediction_distance_m: i.prediction_distance.map(|d| d.si()),
+            contact_recycling: i.contact_recycling,
         },
         record: RecordModel {
             pose_every_n_steps: s.record.pose_every,

@@ -61,6 +61,7 @@ pub fn build(model: &Model) -> World {
         p.normalized_prediction_distance
             .max(PREDICTION_STEPS_OF_TRAVEL * vehicle_mps * i.dt_s)
     });
+    p.contact_recycling = i.contact_recycling;
     p.friction_model = match i.friction_model {
         FrictionModel::Coulomb => rapier3d_f64::dynamics::FrictionModel::Coulomb,
         FrictionModel::Simplified => rapier3d_f64::dynamics::FrictionModel::Simplified,

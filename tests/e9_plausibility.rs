@@ -6,7 +6,8 @@
 //! (15, 20, …, 45) and the first 5 members of each ensemble (`__m00`…`__m04`): 4 × 7 × 5 = 140 runs,
 //! exactly the same runs (same perturbation draws) as in the full sweep. Checks:
 //! - the median throw grows with impact speed in every scenario: Spearman ρ ≥ 0.95 over the sweep;
-//! - no impact speed lies below Searle's minimum for its throw (mu 0.511, SPEC §2);
+//! - no impact speed lies below Searle's minimum (mu 0.511, SPEC §2's general formula) for the distance from
+//!   where the dummy left the vehicle to rest, from the height it left at;
 //! - struck from the rear (S1, S3) at ≥ 25 mph, the head's first vehicle contact is on the hood or
 //!   windshield in ≥ 90 % of each ensemble's members;
 //! - no member's solver health (joint gap, any penetration) exceeds 10 mm;
@@ -318,18 +319,43 @@ fn median_throw_grows_with_speed() {
     assert!(fails.is_empty(), "{fails:#?}");
 }
 
+/// Searle's minimum launch speed for a launch-to-rest distance `s` from launch height `h` (SPEC §2: the
+/// general v = √(2 mu g (s − mu h)) / (cosθ + mu sinθ), minimised over θ), m/s.
+fn searle_v_min(s: f64, h: f64) -> f64 {
+    (2.0 * MU * G * (s - MU * h).max(0.0) / (1.0 + MU * MU)).sqrt()
+}
+
+/// Searle's minimum is a lower bound for a pedestrian launched by the impact: launched at no more than the
+/// impact speed, it cannot travel farther than s from its launch point at height h. So a member that left
+/// the vehicle is checked from where and how high it left (`throw_from_separation_m`,
+/// `separation_com_z_m`); one still on the vehicle at rest against its whole throw from h = 0. The plain
+/// bracket of the report and the paper (s = the throw from the impact position, h = 0) is printed, not
+/// asserted: a dummy that rides the hood travels there at the hood's friction less its slope (measured
+/// on a 16 mph side strike: its speed fell from the car's 7.15 m/s to 4.07 m/s in the 0.87 s it rode the
+/// hood, 3.5 m/s² or 0.36 g, against the ground's 0.511 g), and every dummy leaves the vehicle from
+/// its hood or above, so that bracket is not a bound for them. Full sweep: 12 of 1240 members below the
+/// plain bracket (10 carried and dropped at 15–16 mph, a 43 mph throw and a 44 mph vault, leaving at COM
+/// heights of 1.18–1.41 m), none below the bound from the launch point and height.
 #[test]
 fn no_speed_below_searle_minimum() {
     let mut fails = vec![];
+    let mut plain = vec![];
     // A member that did not come to rest has no throw; `every_member_comes_to_rest` reports it.
     for m in members() {
         let Some(d) = m.m("throw_distance_m") else {
             continue;
         };
-        let v_min = (2.0 * MU * G * d / (1.0 + MU * MU)).sqrt();
+        if m.speed_mps < searle_v_min(d, 0.0) {
+            plain.push(format!("{} ({})", m.run_id, outcome(m)));
+        }
+        let (s, h) = match (m.m("throw_from_separation_m"), m.m("separation_com_z_m")) {
+            (Some(s), Some(h)) if outcome(m) != "stays_on_vehicle" => (s, h),
+            _ => (d, 0.0),
+        };
+        let v_min = searle_v_min(s, h);
         if m.speed_mps < v_min {
             fails.push(format!(
-                "{}: {:.2} mph < Searle v_min {:.2} mph for D = {d:.2} m ({})",
+                "{}: {:.2} mph < Searle v_min {:.2} mph for s = {s:.2} m from h = {h:.2} m (throw {d:.2} m, {})",
                 m.run_id,
                 m.speed_mps / MPH,
                 v_min / MPH,
@@ -338,9 +364,11 @@ fn no_speed_below_searle_minimum() {
         }
     }
     eprintln!(
-        "{} of {} members below Searle's minimum",
+        "{} of {} members below Searle's minimum from their launch point and height; {} below the plain \
+         bracket (s = throw from the impact, h = 0): {plain:?}",
         fails.len(),
-        members().len()
+        members().len(),
+        plain.len()
     );
     assert!(fails.is_empty(), "{fails:#?}");
 }
@@ -377,12 +405,10 @@ fn rear_strike_head_hits_hood_or_windshield() {
     assert!(fails.is_empty(), "{fails:#?}");
 }
 
-/// This test's 140 members (shipped settings: 1000 Hz contacts, 8 PGS, speculative contacts from 30 mm):
-/// none over 10 mm, worst 9.47 mm. The full 1240-member sweep still has 69 members over 10 mm (5.6 %; worst
-/// 17.1 mm, `e9-s4__speed=29mph__m02`): 42 segment–segment (a shank driven into the other by the bumper,
-/// feet crossing), 20 into the car, 7 into the ground. At the dummy scenarios' 300 Hz / 4 PGS it was 202
-/// members, worst 38.8 mm (a light upper arm loaded by the trunk through the shoulder, pressed into the
-/// ground). The target stays 10 mm for every member; the issue-5 note gives the sweep's figures.
+/// Shipped settings: 4000 Hz contacts, 8 PGS, speculative contacts from 30 mm, no contact recycling. The full
+/// 1240-member sweep has 7 members over 10 mm (worst 11.2 mm, a shank driven into the other by the bumper in
+/// a 42 mph side strike); with contact recycling on and 1000 Hz contacts it was 69 (worst 17.1 mm), and at
+/// the dummy scenarios' 300 Hz / 4 PGS 202 (worst 38.8 mm). The target stays 10 mm for every member.
 #[test]
 fn solver_health_within_10_mm() {
     let keys = [

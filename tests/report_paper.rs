@@ -350,3 +350,50 @@ fn report_of_a_folder_without_summary_exits_2() {
         "{err}"
     );
 }
+
+/// A `--no-logs` batch keeps only its scenario's path as given; reported from a directory where that path
+/// does not resolve, the report must say so (its inputs and perturbed fields would be unknown), not group
+/// the runs wrongly.
+#[test]
+fn report_of_a_no_logs_batch_whose_scenario_cannot_be_reread_exits_2() {
+    let work = tempfile::tempdir().unwrap();
+    std::fs::copy(
+        scenario("e2-deceleration-puck.yaml"),
+        work.path().join("e2.yaml"),
+    )
+    .unwrap();
+    let run = bin()
+        .current_dir(work.path())
+        .args(["run", "--no-logs", "e2.yaml", "-o", "out"])
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let here = bin()
+        .current_dir(work.path())
+        .args(["report", "out"])
+        .output()
+        .unwrap();
+    assert!(
+        here.status.success(),
+        "{}",
+        String::from_utf8_lossy(&here.stderr)
+    );
+
+    let elsewhere = tempfile::tempdir().unwrap();
+    let out = bin()
+        .current_dir(elsewhere.path())
+        .arg("report")
+        .arg(work.path().join("out"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("e2.yaml") && err.contains("cannot be reread") && err.contains("--no-logs"),
+        "{err}"
+    );
+}

@@ -179,7 +179,10 @@ fn vehicle_side_closed_forms() {
             "impact at {t_imp} s, step ends {t_k} s"
         );
         let off = metric(mx, "impact_offset_m");
-        assert!((off - 0.5 * 0.3048).abs() < 1e-6, "impact offset {off} m");
+        // The contact point on the curved cylinder follows parry's contact normal: fresh contact points
+        // (no contact recycling) put it 6 µm off the puck's axis (normal 4e-5 rad off x, times the 0.15 m
+        // radius), so 20 µm, against the ensembles' ±2 mm offset perturbation.
+        assert!((off - 0.5 * 0.3048).abs() < 2e-5, "impact offset {off} m");
         assert_eq!(
             metric(mx, "first_vehicle_contact_body") as usize,
             rec.pedestrian[0]

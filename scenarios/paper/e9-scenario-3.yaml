@@ -38,19 +38,21 @@ vehicle:
 contact:
   pedestrian_ground: {friction: 0.511, restitution: 0}   # measured at the scene (Table 4)
   pedestrian_vehicle: {friction: 0.5, restitution: 0}    # Table 4
-# Solver: stiffer contacts and more iterations than the dummy-only scenarios (300 Hz, 4 PGS). Measured on
-# 100 members of Scenarios 2 and 4 (26–42 mph): at 300 Hz / 4 PGS 33 members exceed 10 mm of penetration
-# (a light upper arm pressed into the ground by the trunk through the shoulder, a shank driven into the
-# other by the bumper, segments into the car); 1000 Hz / 4 PGS: 20 (segment–segment only); 1000 Hz /
-# 8 PGS: none (worst 9.5 mm). Speculative contacts from 30 mm (rapier's 20 mm is barely above the car's
-# 18.3-20.1 mm of travel per step at 41-45 mph, and at 41-43 mph the first contact was then solved one step
-# late, 18.4 mm into a thigh, in every member of Scenarios 1 and 3). Full sweep at these settings: 69 of
-# 1240 members still exceed 10 mm (worst 17.1 mm, a leg driven into the other). See README "Status".
+# Solver: stiffer contacts and more iterations than the dummy-only scenarios (300 Hz, 4 PGS), and no contact
+# recycling (the default; stale contact points on rolling capsules and under the moving car front were the
+# main cause of deep penetrations). rapier scales a contact's softness with the two touching segments' own
+# masses, not with the bodies jointed to them, so a bumper-driven shank sinks into the other shank (by
+# ~12 mm at 1000 Hz) until the contact is stiff enough. Measured on 200 random members of the four
+# scenarios, members over 10 mm of penetration (worst): 1000 Hz / 8 PGS 7 (13.2 mm); 2000 Hz / 8 PGS 2
+# (12.0); 4000 Hz / 4 PGS 3 (11.5); 4000 Hz / 6 PGS 1 (10.8); 4000 Hz / 8 PGS 0 (6.5); 8000 Hz / 8 PGS 0
+# (9.9). Speculative contacts from 30 mm (rapier's 20 mm is barely above the car's 18.3-20.1 mm of travel
+# per step at 41-45 mph, and at 41-43 mph the first contact was then solved one step late, 18.4 mm into a
+# thigh). Full-sweep figures: README "Status".
 integrator:
   dt: 1 ms
   substeps: 4
   pgs_iterations: 8
-  contact_frequency: 1000
+  contact_frequency: 4000
   contact_damping_ratio: 1
   prediction_distance: 30 mm
   duration: 20 s            # rest normally comes at 2–5 s; the cap only ends a creeping run

@@ -146,8 +146,13 @@ pub fn load(dir: &Path) -> Result<(String, Vec<BatchRun>), ReportError> {
                     ))
                 })?
             }
-            None => resolved_from_scenario(&scenario, &run_id, &mut scenario_cache)
-                .unwrap_or(Value::Null),
+            None => resolved_from_scenario(&scenario, &run_id, &mut scenario_cache).ok_or_else(
+                || ReportError::ScenarioGone {
+                    path: path.clone(),
+                    run_id: run_id.clone(),
+                    scenario: scenario.clone(),
+                },
+            )?,
         };
         out.push(BatchRun {
             run_id,

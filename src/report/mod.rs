@@ -24,6 +24,13 @@ pub enum ReportError {
     },
     #[error("{}: not a batch summary: {detail} (make one with `pedimpact run SCENARIOS -o DIR`)", path.display())]
     Summary { path: PathBuf, detail: String },
+    /// A run without a log whose scenario file cannot be reread (its inputs would be unknown).
+    #[error("{}: run {run_id} has no log, and its scenario `{scenario}` cannot be reread from here (a batch run with --no-logs keeps only the scenario's path, as given to `pedimpact run`): run `pedimpact report` from the directory the batch was run from, or keep the logs", path.display())]
+    ScenarioGone {
+        path: PathBuf,
+        run_id: String,
+        scenario: String,
+    },
     #[error(transparent)]
     Log(#[from] crate::log::LogError),
     #[error("{}: measured data: {detail}", path.display())]

@@ -293,7 +293,7 @@ pub struct Integrator {
     pub contact_damping_ratio: Option<f64>,
     /// Distance below which contacts are generated ahead of touching (speculative contacts; rapier's
     /// `normalized_prediction_distance` with a length unit of 1 m), m. Default rapier's 0.02 m, or with a
-    /// vehicle 1.5 steps of its travel if more (`world::PREDICTION_STEPS_OF_TRAVEL`). It must stay clear of
+    /// vehicle 2 steps of its travel if more (`world::PREDICTION_STEPS_OF_TRAVEL`). It must stay clear of
     /// the relative travel per step, or a first contact can be solved a step late: a car at 41–43 mph moves
     /// 18.3–19.2 mm per 1 ms step and then entered a thigh by 18.4 mm.
     #[serde(default)]

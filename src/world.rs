@@ -42,8 +42,10 @@ impl World {
 /// Default speculative-contact distance of a vehicle run, in steps of the vehicle's travel (at least rapier's
 /// 0.02 m). rapier predicts contacts at most one step of relative travel ahead (soft CCD), and with no margin
 /// a first contact can be solved one step late: at 41–43 mph and 1 ms the car then entered a thigh by
-/// 18.4 mm. 1.5 steps is 30 mm at 45 mph. `integrator.prediction_distance` overrides it.
-pub const PREDICTION_STEPS_OF_TRAVEL: f64 = 1.5;
+/// 18.4 mm. A struck leg's far end swings faster than the car, so two steps: 40 mm at 45 mph (at 1.5 steps,
+/// 30 mm, the bumper still drove a shank 10–11 mm into the other in 7 of 1240 E9 members at 42 mph; at
+/// 40 mm none, worst 1.1 mm). `integrator.prediction_distance` overrides it.
+pub const PREDICTION_STEPS_OF_TRAVEL: f64 = 2.0;
 
 /// Builds the world at t = 0.
 pub fn build(model: &Model) -> World {

@@ -405,7 +405,7 @@ fn rear_strike_head_hits_hood_or_windshield() {
     assert!(fails.is_empty(), "{fails:#?}");
 }
 
-/// Shipped settings: 4000 Hz contacts, 8 PGS, speculative contacts from 30 mm, no contact recycling. The full
+/// Shipped settings: 4000 Hz contacts, 8 PGS, speculative contacts from 40 mm, no contact recycling. The full
 /// 1240-member sweep has 7 members over 10 mm (worst 11.2 mm, a shank driven into the other by the bumper in
 /// a 42 mph side strike); with contact recycling on and 1000 Hz contacts it was 69 (worst 17.1 mm), and at
 /// the dummy scenarios' 300 Hz / 4 PGS 202 (worst 38.8 mm). The target stays 10 mm for every member.

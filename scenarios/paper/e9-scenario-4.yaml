@@ -45,16 +45,18 @@ contact:
 # ~12 mm at 1000 Hz) until the contact is stiff enough. Measured on 200 random members of the four
 # scenarios, members over 10 mm of penetration (worst): 1000 Hz / 8 PGS 7 (13.2 mm); 2000 Hz / 8 PGS 2
 # (12.0); 4000 Hz / 4 PGS 3 (11.5); 4000 Hz / 6 PGS 1 (10.8); 4000 Hz / 8 PGS 0 (6.5); 8000 Hz / 8 PGS 0
-# (9.9). Speculative contacts from 30 mm (rapier's 20 mm is barely above the car's 18.3-20.1 mm of travel
-# per step at 41-45 mph, and at 41-43 mph the first contact was then solved one step late, 18.4 mm into a
-# thigh). Full-sweep figures: README "Status".
+# (9.9). Speculative contacts from 40 mm: rapier's 20 mm is barely above the car's 18.3-20.1 mm of travel
+# per step at 41-45 mph (at 41-43 mph the first contact was then solved one step late, 18.4 mm into a
+# thigh), and at 30 mm the struck shank, swinging faster than the car, still reached the other one unseen
+# (7 of 1240 members at 42 mph, 10.0-11.2 mm; at 40 mm those 7 have at most 1.1 mm, the 200 above 5.6 mm
+# at worst; 50 mm: 2.5 and 9.0 mm). Full-sweep figures: README "Status".
 integrator:
   dt: 1 ms
   substeps: 4
   pgs_iterations: 8
   contact_frequency: 4000
   contact_damping_ratio: 1
-  prediction_distance: 30 mm
+  prediction_distance: 40 mm
   duration: 20 s            # rest normally comes at 2–5 s; the cap only ends a creeping run
 record:
   pose_every: 10            # poses every 10 ms; contacts every step

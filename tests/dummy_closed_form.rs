@@ -157,7 +157,13 @@ fn e7_dummy_total_travel_within_3_percent_of_eq_48() {
 /// grows with the landing angle (+0.3–0.5 % at 5–20°, +1.2–2.8 % at 25–55°): at steeper landings the head
 /// (a ball) and the heels are spun by friction until their contacts stick, so the ground takes less
 /// horizontal impulse than mu·Δv_z (Δv_x / Δv_z = 0.535 at 45° against mu = 0.6) and the fitted slope
-/// rises. `friction_model: simplified` gives +2.41 %, so it is not Coulomb's per-point friction; E6 also
+/// rises. Summed per segment over the first 30 ms on the ground, friction/normal impulse is 0.600 on every
+/// segment at 20° but the heels (0.57); at 25° the heels drop to 0.41–0.43 (whole body 0.576); at 45° the
+/// head to 0.175 and the heels to 0.29–0.30 (whole body 0.545): the light head and feet, pivoting on the
+/// neck and ankles, are spun until their contacts stick. Better converged (16 PGS iterations, 8 substeps)
+/// the heels stick sooner, not later (25°: 0.29–0.34; 45°: 0.11–0.16), so it is not under-convergence:
+/// it is the multibody's mechanics, which Searle's point mass does not have.
+/// `friction_model: simplified` gives +2.41 %, so it is not Coulomb's per-point friction; E6 also
 /// moves by several percent with the solver settings (a tumbling multibody), so one run per angle does not
 /// resolve it to 0.6 %.
 #[test]

@@ -203,7 +203,8 @@ pub fn parameter_column(p: &Parameter) -> String {
     }
 }
 
-/// Writes `summary.csv` and `summary.json` (one row per run; parameters in SI; metric names carry units),
+/// Writes `summary.csv` and `summary.json` (one row per run; parameters in SI, or the name for a named value
+/// such as a preset; metric names carry units),
 /// each under a temporary name, then renamed.
 pub fn write_summary(dir: &Path, results: &[RunResult]) -> std::io::Result<()> {
     let mut param_cols: Vec<String> = Vec::new();
@@ -247,7 +248,13 @@ pub fn write_summary(dir: &Path, results: &[RunResult]) -> std::io::Result<()> {
                     r.parameters
                         .iter()
                         .find(|p| &parameter_column(p) == c)
-                        .map(|p| fmt_f64(p.value_si))
+                        .map(|p| {
+                            if p.is_text() {
+                                p.value_text.clone()
+                            } else {
+                                fmt_f64(p.value_si)
+                            }
+                        })
                         .unwrap_or_default(),
                 );
             }
@@ -278,7 +285,14 @@ pub fn write_summary(dir: &Path, results: &[RunResult]) -> std::io::Result<()> {
             let params: serde_json::Map<String, serde_json::Value> = r
                 .parameters
                 .iter()
-                .map(|p| (parameter_column(p), json_f64(p.value_si)))
+                .map(|p| {
+                    let v = if p.is_text() {
+                        p.value_text.clone().into()
+                    } else {
+                        json_f64(p.value_si)
+                    };
+                    (parameter_column(p), v)
+                })
                 .collect();
             o.insert("parameters".into(), params.into());
             let metrics: serde_json::Map<String, serde_json::Value> = r

@@ -259,12 +259,12 @@ fn input_diffs(a: &LogContents, b: &LogContents) -> Vec<InputDiff> {
     let pa: BTreeMap<&str, String> = ra
         .parameters
         .iter()
-        .map(|p| (p.path.as_str(), format!("{} {}", p.value_si, p.unit)))
+        .map(|p| (p.path.as_str(), p.display()))
         .collect();
     let pb: BTreeMap<&str, String> = rb
         .parameters
         .iter()
-        .map(|p| (p.path.as_str(), format!("{} {}", p.value_si, p.unit)))
+        .map(|p| (p.path.as_str(), p.display()))
         .collect();
     for k in pa.keys().chain(pb.keys()).collect::<BTreeSet<_>>() {
         push_if_differs(

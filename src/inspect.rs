@@ -39,13 +39,7 @@ pub fn render_text(l: &LogContents) -> String {
     } else {
         let _ = writeln!(s, "parameters:");
         for p in &r.parameters {
-            let _ = writeln!(
-                s,
-                "  {:<40} {} {}",
-                p.path,
-                p.value_si,
-                if p.unit == "1" { "" } else { &p.unit }
-            );
+            let _ = writeln!(s, "  {:<40} {}", p.path, p.display());
         }
     }
     let _ = writeln!(s, "bodies:");
@@ -112,7 +106,7 @@ pub fn to_json(l: &LogContents) -> serde_json::Value {
         "dt_s": r.dt_s,
         "status": status(l),
         "end_time_s": l.end_time_ns as f64 * 1e-9,
-        "parameters": r.parameters.iter().map(|p| json!({"path": p.path, "value_si": p.value_si, "unit": p.unit})).collect::<Vec<_>>(),
+        "parameters": r.parameters.iter().map(|p| json!({"path": p.path, "value_si": p.value_si, "unit": p.unit, "value_text": p.value_text})).collect::<Vec<_>>(),
         "bodies": r.bodies.iter().map(|b| json!({"name": b.name, "role": format!("{:?}", b.role).to_lowercase(), "mass_kg": b.mass_kg})).collect::<Vec<_>>(),
         "topics": l.topics.iter().map(|t| json!({
             "topic": t.topic, "schema": t.schema_name, "count": t.count,

@@ -93,10 +93,18 @@ pub fn compile(run: &RunSpec) -> Model {
             for part in path.split('.') {
                 v = &v[part];
             }
-            Parameter {
-                path: path.clone(),
-                value_si: v.as_f64().unwrap_or(f64::NAN),
-                unit: scenario::field_unit(s, path),
+            match v.as_f64() {
+                Some(x) => Parameter::number(path.clone(), x, scenario::field_unit(s, path)),
+                // A named value (a preset, pose, sex, friction model) or a flag.
+                None => Parameter {
+                    path: path.clone(),
+                    value_si: f64::NAN,
+                    unit: String::new(),
+                    value_text: v
+                        .as_str()
+                        .map(str::to_string)
+                        .unwrap_or_else(|| v.to_string()),
+                },
             }
         })
         .collect();

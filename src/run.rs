@@ -66,6 +66,31 @@ pub fn header(model: &Model, world: &World) -> RunHeader {
     }
 }
 
+/// Events found but not yet written. An event is located at most `window_s` before the step that finds it
+/// (the rest event is dated to the start of its hold, `rest_hold` earlier; the others lie inside the
+/// step), so events older than that are final and go out in time order, and `/events` never goes back in
+/// time.
+struct EventQueue {
+    pending: Vec<Event>,
+    window_s: f64,
+}
+
+impl EventQueue {
+    /// The events located at or before `now_s − window_s`, in time order (found order among equal times).
+    fn ready(&mut self, now_s: f64) -> Vec<Event> {
+        self.pending.sort_by(|a, b| a.time_s.total_cmp(&b.time_s));
+        let n = self
+            .pending
+            .partition_point(|e| e.time_s <= now_s - self.window_s);
+        self.pending.drain(..n).collect()
+    }
+
+    /// Every pending event, in time order.
+    fn all(&mut self) -> Vec<Event> {
+        self.ready(f64::INFINITY)
+    }
+}
+
 /// Runs `model` to its end, reporting to `observer`.
 pub fn simulate(model: &Model, observer: &mut dyn RunObserver) -> Result<RunOutcome, RunError> {
     let obs_err = |source| RunError::Observer {
@@ -91,6 +116,10 @@ pub fn simulate(model: &Model, observer: &mut dyn RunObserver) -> Result<RunOutc
     let energy0 = mechanical_energy(&world, model.gravity_mps2);
     let mut contacts = Vec::new();
     let mut events = Vec::new();
+    let mut queue = EventQueue {
+        pending: Vec::new(),
+        window_s: model.integrator.rest_hold_s + 2.0 * dt,
+    };
     let mut status = RunStatus::DurationLimit;
     let mut steps = 0;
     for step in 1..=max_steps {
@@ -105,13 +134,14 @@ pub fn simulate(model: &Model, observer: &mut dyn RunObserver) -> Result<RunOutc
         let time_s = step as f64 * dt;
         world.states(&mut states);
         collect_contacts(&world, &mut contacts);
+        let mut step_events = Vec::new();
         if let Some(d) = world.dummy.as_mut() {
-            if let Some(e) =
-                d.release_on_contact(&mut world.physics, &world.handles, &contacts, time_s)
-            {
-                observer.event(&e).map_err(obs_err)?;
-                events.push(e);
-            }
+            step_events.extend(d.release_on_contact(
+                &mut world.physics,
+                &world.handles,
+                &contacts,
+                time_s,
+            ));
         }
         if let Some(v) = vehicle.as_mut() {
             if v.after_step(time_s, &mut world, &contacts) {
@@ -127,24 +157,26 @@ pub fn simulate(model: &Model, observer: &mut dyn RunObserver) -> Result<RunOutc
                 position_world_m: states[world.pedestrian[0] as usize].pose.translation_m,
                 detail: why.clone(),
             };
-            observer.event(&e).map_err(obs_err)?;
-            events.push(e);
+            queue.pending.extend(step_events);
+            queue.pending.push(e);
+            for e in queue.all() {
+                observer.event(&e).map_err(obs_err)?;
+                events.push(e);
+            }
             status = RunStatus::Unstable(format!("at t = {time_s:.4} s: {why}"));
             break;
         }
         if vehicle.as_ref().is_some_and(|v| v.impact_this_step()) {
             measure = Measurements::new(model, &world, &prev_states).starting_at(time_s - dt);
         }
-        let mut new_events = if vehicle.as_ref().is_none_or(|v| v.impacted()) {
-            measure.step(time_s, &world, &states, &contacts)
-        } else {
-            Vec::new()
-        };
+        if vehicle.as_ref().is_none_or(|v| v.impacted()) {
+            step_events.extend(measure.step(time_s, &world, &states, &contacts));
+        }
         if let Some(v) = vehicle.as_mut() {
-            new_events.extend(v.measure(time_s, &world, &states, &contacts));
+            step_events.extend(v.measure(time_s, &world, &states, &contacts));
         }
         if let (Some(i), Some(v)) = (impact.as_mut(), vehicle.as_ref()) {
-            new_events.extend(i.step(
+            step_events.extend(i.step(
                 time_s,
                 &world,
                 &prev_states,
@@ -162,7 +194,8 @@ pub fn simulate(model: &Model, observer: &mut dyn RunObserver) -> Result<RunOutc
             contacts: &contacts,
         };
         observer.step(&record).map_err(obs_err)?;
-        for e in new_events {
+        queue.pending.extend(step_events);
+        for e in queue.ready(time_s) {
             observer.event(&e).map_err(obs_err)?;
             events.push(e);
         }
@@ -177,10 +210,11 @@ pub fn simulate(model: &Model, observer: &mut dyn RunObserver) -> Result<RunOutc
     }
     if let Some(i) = &impact {
         metrics.extend(i.finish(&status));
-        if let Some(e) = i.end_event(steps as f64 * dt) {
-            observer.event(&e).map_err(obs_err)?;
-            events.push(e);
-        }
+        queue.pending.extend(i.end_event(steps as f64 * dt));
+    }
+    for e in queue.all() {
+        observer.event(&e).map_err(obs_err)?;
+        events.push(e);
     }
     observer.end(&status, &metrics).map_err(obs_err)?;
     Ok(RunOutcome {

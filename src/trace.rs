@@ -96,13 +96,55 @@ pub struct RunHeader {
     pub bodies: Vec<BodyInfo>,
 }
 
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct Parameter {
     /// Dotted field path in the scenario, e.g. `launch.angle`.
     pub path: String,
+    /// The value in SI units; NaN when the field takes a name (see `value_text`).
     pub value_si: f64,
     /// SI unit of `value_si`: `m`, `kg`, `m/s`, `m/s^2`, `rad`, `s`, or `1` for dimensionless.
     pub unit: String,
+    /// The value when the field takes a name rather than a number (`generic-suv`, `lying_back`, `female`,
+    /// `true`); empty for numbers.
+    pub value_text: String,
+}
+
+/// Bit for bit, so that a named value (whose `value_si` is NaN) equals itself.
+impl PartialEq for Parameter {
+    fn eq(&self, o: &Parameter) -> bool {
+        self.path == o.path
+            && self.value_si.to_bits() == o.value_si.to_bits()
+            && self.unit == o.unit
+            && self.value_text == o.value_text
+    }
+}
+
+impl Parameter {
+    /// A numeric parameter.
+    pub fn number(path: impl Into<String>, value_si: f64, unit: impl Into<String>) -> Parameter {
+        Parameter {
+            path: path.into(),
+            value_si,
+            unit: unit.into(),
+            value_text: String::new(),
+        }
+    }
+
+    /// Whether the value is a name (`value_text`) rather than a number.
+    pub fn is_text(&self) -> bool {
+        !self.value_text.is_empty()
+    }
+
+    /// The value as people read it: `8.333 m/s`, `0.6` (dimensionless) or `generic-suv`.
+    pub fn display(&self) -> String {
+        if self.is_text() {
+            self.value_text.clone()
+        } else if self.unit == "1" || self.unit.is_empty() {
+            format!("{}", self.value_si)
+        } else {
+            format!("{} {}", self.value_si, self.unit)
+        }
+    }
 }
 
 /// The state of one body after a step.

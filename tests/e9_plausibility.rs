@@ -145,6 +145,8 @@ struct Member {
     dummy_books: f64,
     vehicle_books: f64,
     window: (usize, usize),
+    /// The run's events (kind, time s) in the order the log received them.
+    events: Vec<(String, f64)>,
 }
 
 impl Member {
@@ -250,6 +252,11 @@ fn members() -> &'static Vec<Member> {
                     dummy_books,
                     vehicle_books,
                     window,
+                    events: o
+                        .events
+                        .iter()
+                        .map(|e| (e.kind.clone(), e.time_s))
+                        .collect(),
                 }
             })
             .collect();
@@ -279,6 +286,22 @@ fn ensembles(n: usize) -> Vec<(String, Vec<&'static Member>)> {
     let mut v: Vec<_> = e.into_iter().collect();
     v.sort_by(|a, b| a.1[0].speed_mps.total_cmp(&b.1[0].speed_mps));
     v
+}
+
+/// The log's `/events` must not go back in time (Foxglove and the MCAP checker read it in log-time order),
+/// although the first vehicle contact is dated inside its step and the rest event to the start of its hold,
+/// 0.1 s before the step that finds it.
+#[test]
+fn events_are_written_in_time_order() {
+    let bad: Vec<String> = members()
+        .iter()
+        .filter(|m| m.events.windows(2).any(|w| w[1].1 < w[0].1))
+        .map(|m| format!("{}: {:?}", m.run_id, m.events))
+        .collect();
+    assert!(bad.is_empty(), "{} members: {bad:#?}", bad.len());
+    assert!(members()
+        .iter()
+        .all(|m| m.events.iter().any(|e| e.0 == "rest")));
 }
 
 #[test]
@@ -406,8 +429,9 @@ fn rear_strike_head_hits_hood_or_windshield() {
 }
 
 /// Shipped settings: 4000 Hz contacts, 8 PGS, speculative contacts from 40 mm, no contact recycling. The full
-/// 1240-member sweep has 7 members over 10 mm (worst 11.2 mm, a shank driven into the other by the bumper in
-/// a 42 mph side strike); with contact recycling on and 1000 Hz contacts it was 69 (worst 17.1 mm), and at
+/// 1240-member sweep has none over 10 mm (worst 6.97 mm, segment–segment); at 30 mm it had 7 (worst 11.2 mm,
+/// a shank driven into the other by the bumper in a 42 mph side strike), with contact recycling on and
+/// 1000 Hz contacts 69 (worst 17.1 mm), and at
 /// the dummy scenarios' 300 Hz / 4 PGS 202 (worst 38.8 mm). The target stays 10 mm for every member.
 #[test]
 fn solver_health_within_10_mm() {

@@ -397,3 +397,111 @@ fn report_of_a_no_logs_batch_whose_scenario_cannot_be_reread_exits_2() {
         "{err}"
     );
 }
+
+/// A sweep over a named field (`vehicle.preset`) on the shipped front-shape example: the summary, the log
+/// and `inspect` carry the preset's name, and the report makes one throw set per preset, whose Spearman
+/// correlation and Searle counts are that preset's alone (checked against the summary directly).
+#[test]
+fn a_preset_sweep_gives_one_throw_set_per_preset() {
+    let dir = tempfile::tempdir().unwrap();
+    let example = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("scenarios/examples/front-shapes-strike-adult.yaml");
+    let out = bin()
+        .arg("run")
+        .arg(&example)
+        .arg("-o")
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "run failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let presets = ["generic-sedan", "generic-suv", "generic-van"];
+
+    let (h, rows) = read_csv(&dir.path().join("summary.csv"));
+    assert_eq!(rows.len(), 18);
+    let pc = col(&h, "vehicle.preset");
+    for p in presets {
+        assert_eq!(rows.iter().filter(|r| r[pc] == p).count(), 6, "{p}");
+    }
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(
+        json["runs"][0]["parameters"]["vehicle.preset"],
+        serde_json::Value::from("generic-sedan")
+    );
+    let log = dir
+        .path()
+        .join("front-shapes__preset=generic-suv__speed=30kmph__m00.mcap");
+    let info = pedimpact::log::read_run_info(&log).unwrap();
+    let p = info
+        .parameters
+        .iter()
+        .find(|p| p.path == "vehicle.preset")
+        .unwrap();
+    assert_eq!(
+        (p.value_text.as_str(), p.value_si.is_nan()),
+        ("generic-suv", true)
+    );
+    let shown = bin().arg("inspect").arg(&log).output().unwrap();
+    let shown = String::from_utf8_lossy(&shown.stdout);
+    assert!(
+        shown
+            .lines()
+            .any(|l| l.contains("vehicle.preset") && l.trim_end().ends_with("generic-suv")),
+        "{shown}"
+    );
+
+    let out = bin().arg("report").arg(dir.path()).output().unwrap();
+    assert!(
+        out.status.success(),
+        "report failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let (fh, fits) = read_csv(&dir.path().join("report/front-shapes_e9_fits.csv"));
+    assert_eq!(fits.len(), 3, "one fit per preset: {fits:?}");
+    let num = |r: &Vec<String>, c: &str| -> f64 { r[col(&h, c)].parse().unwrap() };
+    let (mu, g) = (0.6, G);
+    for p in presets {
+        let f = fits
+            .iter()
+            .find(|f| f[col(&fh, "scenario")].contains(&format!("[vehicle.preset={p}]")))
+            .unwrap_or_else(|| panic!("no throw set for {p}: {fits:?}"));
+        assert_eq!(f[col(&fh, "points")].parse::<f64>().unwrap(), 2.0, "{p}");
+        // Searle's bracket of each of this preset's runs, from the summary.
+        let mut want = [0.0; 3];
+        let mut median = |speed: f64| -> f64 {
+            let mut d: Vec<f64> = rows
+                .iter()
+                .filter(|r| r[pc] == p && (num(r, "vehicle.speed_mps") - speed).abs() < 1e-9)
+                .map(|r| {
+                    let (d, v) = (num(r, "throw_distance_m"), num(r, "vehicle.speed_mps"));
+                    let (lo, hi) = (
+                        (2.0 * mu * g * d / (1.0 + mu * mu)).sqrt(),
+                        (2.0 * mu * g * d).sqrt(),
+                    );
+                    want[if v < lo {
+                        0
+                    } else if v <= hi {
+                        1
+                    } else {
+                        2
+                    }] += 1.0;
+                    d
+                })
+                .collect();
+            assert_eq!(d.len(), 3);
+            d.sort_by(f64::total_cmp);
+            d[1]
+        };
+        let (d30, d40) = (median(30.0 / 3.6), median(40.0 / 3.6));
+        let got = ["runs below v_min", "runs inside", "runs above v_max"]
+            .map(|c| f[col(&fh, c)].parse::<f64>().unwrap());
+        assert_eq!(got, want, "{p}: Searle counts");
+        let rho: f64 = f[col(&fh, "Spearman (speed, median D)")].parse().unwrap();
+        assert_eq!(rho, if d40 > d30 { 1.0 } else { -1.0 }, "{p}: {d30} {d40}");
+    }
+}

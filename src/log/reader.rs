@@ -440,6 +440,7 @@ fn run_from_proto(m: proto::RunInfo) -> Result<RunInfo, String> {
                 path: p.path,
                 value_si: p.value_si,
                 unit: p.unit,
+                value_text: p.value_text,
             })
             .collect(),
         seed: m.seed,

@@ -352,10 +352,12 @@ impl McapLog {
         meta.insert("scenario_path".to_owned(), header.scenario_path.clone());
         meta.insert("dt_s".to_owned(), format!("{:?}", header.dt_s));
         for p in &header.parameters {
-            meta.insert(
-                format!("param.{}", p.path),
-                format!("{:?} {}", p.value_si, p.unit),
-            );
+            let value = if p.is_text() {
+                p.value_text.clone()
+            } else {
+                format!("{:?} {}", p.value_si, p.unit)
+            };
+            meta.insert(format!("param.{}", p.path), value);
         }
         self.out
             .as_mut()
@@ -376,6 +378,7 @@ impl McapLog {
                     path: p.path.clone(),
                     value_si: p.value_si,
                     unit: p.unit.clone(),
+                    value_text: p.value_text.clone(),
                 })
                 .collect(),
             seed: header.seed,

@@ -15,8 +15,10 @@ pub struct BatchRun {
     /// As declared by the scenario: `E1`, `E3-E7`, …; empty if none.
     pub experiment: String,
     pub status: String,
-    /// Swept parameters, keyed by summary column (`launch.speed_mps`).
+    /// Swept numeric parameters, keyed by summary column (`launch.speed_mps`).
     pub parameters: BTreeMap<String, f64>,
+    /// Swept named parameters (`vehicle.preset` → `generic-suv`), keyed by field path.
+    pub labels: BTreeMap<String, String>,
     pub metrics: BTreeMap<String, f64>,
     /// The run's log, if the batch wrote one and it is there.
     pub log: Option<PathBuf>,
@@ -121,6 +123,7 @@ pub fn load(dir: &Path) -> Result<(String, Vec<BatchRun>), ReportError> {
                 .and_then(Value::as_object)
                 .map(|o| {
                     o.iter()
+                        .filter(|(_, v)| !v.is_string())
                         .map(|(k, v)| (k.clone(), v.as_f64().unwrap_or(f64::NAN)))
                         .collect()
                 })
@@ -160,6 +163,15 @@ pub fn load(dir: &Path) -> Result<(String, Vec<BatchRun>), ReportError> {
             experiment: s("experiment"),
             status: s("status"),
             parameters: nums("parameters"),
+            labels: r
+                .get("parameters")
+                .and_then(Value::as_object)
+                .map(|o| {
+                    o.iter()
+                        .filter_map(|(k, v)| Some((k.clone(), v.as_str()?.to_string())))
+                        .collect()
+                })
+                .unwrap_or_default(),
             metrics: nums("metrics"),
             log,
             resolved,

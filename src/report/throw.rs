@@ -21,8 +21,10 @@ pub struct ThrowSet {
     /// Ground friction, for Searle's bracket.
     pub mu: f64,
     pub g: f64,
-    /// (throw distance m, speed m/s).
+    /// (throw distance m, speed m/s): per point, the medians of its members.
     pub points: Vec<(f64, f64)>,
+    /// (throw distance m, speed m/s) of every run (every member of every point).
+    pub runs: Vec<(f64, f64)>,
 }
 
 /// Display units: a name and the factor to SI.
@@ -113,10 +115,17 @@ pub fn throw_sets(g: &Group) -> Vec<ThrowSet> {
             continue;
         }
         let key: Vec<String> = r
-            .parameters
+            .labels
             .iter()
-            .filter(|(k, _)| !is_speed_key(k) && !is_replicate_key(k) && !is_perturbed_key(r, k))
-            .map(|(k, v)| format!("{k}={}", trim_num(*v)))
+            .map(|(k, v)| format!("{k}={v}"))
+            .chain(
+                r.parameters
+                    .iter()
+                    .filter(|(k, _)| {
+                        !is_speed_key(k) && !is_replicate_key(k) && !is_perturbed_key(r, k)
+                    })
+                    .map(|(k, v)| format!("{k}={}", trim_num(*v))),
+            )
             .collect();
         let mu = r
             .input("contact.pedestrian_ground.friction")
@@ -148,9 +157,12 @@ pub fn throw_sets(g: &Group) -> Vec<ThrowSet> {
             mu,
             g: grav,
             points: vec![],
+            runs: vec![],
         });
         set.points
             .push((percentile(&throws, 50.0), percentile(&speeds, 50.0)));
+        set.runs
+            .extend(throws.iter().copied().zip(speeds.iter().copied()));
     }
     sets.into_values().collect()
 }
@@ -367,7 +379,6 @@ pub fn e9(g: &Group) -> Section {
             "median vs Searle",
         ],
     );
-    let (mut xs, mut ys) = (vec![], vec![]);
     for e in &ens {
         let d: Vec<f64> = e.members.iter().filter_map(|r| throw(r)).collect();
         let Some(sp) = spread(&d) else { continue };
@@ -386,8 +397,6 @@ pub fn e9(g: &Group) -> Section {
             .map(|r| worst_health_m(r))
             .fold(0.0, f64::max);
         let (lo, hi) = searle_bracket(sp.median, mu, grav);
-        xs.push(e.speed_mps);
-        ys.push(sp.median);
         t.push(vec![
             Cell::text(&e.id),
             Cell::num(e.speed_mps / MPH, 2),
@@ -410,7 +419,7 @@ pub fn e9(g: &Group) -> Section {
     }
     sec.tables.push(t);
 
-    // Fit on the medians, Searle counts over every member.
+    // Per throw set: the fit and Spearman on its medians, Searle counts over its members.
     let mut ft = Table::new(
         format!("{}_e9_fits", g.tag),
         format!(
@@ -431,22 +440,21 @@ pub fn e9(g: &Group) -> Section {
             "runs above v_max",
         ],
     );
-    let mut counts = [0usize; 3];
-    for r in &g.runs {
-        if let (Some(v), Some(d)) = (speed(r), throw(r)) {
-            counts[Bracket::of(d, v, mu, grav) as usize] += 1;
-        }
-    }
     let (lo, hi) = searle_bracket(FT, mu, grav);
     for s in &sets {
         let f = s.fit(&u);
+        let mut counts = [0usize; 3];
+        for &(d, v) in &s.runs {
+            counts[Bracket::of(d, v, s.mu, s.g) as usize] += 1;
+        }
+        let (speeds, medians): (Vec<f64>, Vec<f64>) = s.points.iter().map(|p| (p.1, p.0)).unzip();
         ft.push(vec![
             Cell::text(&s.label),
             Cell::num(s.points.len() as f64, 0),
             f.map(|f| Cell::num(f.slope, 4)).unwrap_or(Cell::Empty),
             f.map(|f| Cell::num(f.intercept, 3)).unwrap_or(Cell::Empty),
             f.map(|f| Cell::num(f.r2, 5)).unwrap_or(Cell::Empty),
-            spearman(&xs, &ys)
+            spearman(&speeds, &medians)
                 .map(|r| Cell::num(r, 4))
                 .unwrap_or(Cell::Empty),
             Cell::num(lo / MPH, 4),

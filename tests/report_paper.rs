@@ -19,11 +19,17 @@ fn scenario(name: &str) -> PathBuf {
         .join(name)
 }
 
-/// Runs the scenarios into `dir` and reads every log back.
+/// Runs the shipped paper scenarios into `dir` and reads every log back.
 fn run_batch(dir: &Path, scenarios: &[&str]) {
+    let files: Vec<PathBuf> = scenarios.iter().map(|s| scenario(s)).collect();
+    run_files(dir, &files);
+}
+
+/// Runs the scenario files into `dir` and reads every log back.
+fn run_files(dir: &Path, files: &[PathBuf]) {
     let out = bin()
         .arg("run")
-        .args(scenarios.iter().map(|s| scenario(s)))
+        .args(files)
         .arg("-o")
         .arg(dir)
         .output()
@@ -406,18 +412,7 @@ fn a_preset_sweep_gives_one_throw_set_per_preset() {
     let dir = tempfile::tempdir().unwrap();
     let example = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("scenarios/examples/front-shapes-strike-adult.yaml");
-    let out = bin()
-        .arg("run")
-        .arg(&example)
-        .arg("-o")
-        .arg(dir.path())
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "run failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    run_files(dir.path(), &[example]);
     let presets = ["generic-sedan", "generic-suv", "generic-van"];
 
     let (h, rows) = read_csv(&dir.path().join("summary.csv"));

@@ -164,9 +164,19 @@ fn dynamic_limits_are_bit_identical_to_all_limit_rows() {
 
 #[test]
 fn dummy_runs_give_the_same_bytes_for_one_and_two_threads() {
+    same_bytes_for_one_and_two_threads("scenarios/paper/e8-launch-speed-dummy.yaml", 5 + 2);
+}
+
+/// Vehicle strikes (controller, pitch suspension, impact measurements, ensembles) too: the front-shape
+/// example's 18 runs.
+#[test]
+fn vehicle_strikes_give_the_same_bytes_for_one_and_two_threads() {
+    same_bytes_for_one_and_two_threads("scenarios/examples/front-shapes-strike-adult.yaml", 18 + 2);
+}
+
+fn same_bytes_for_one_and_two_threads(file: &str, files_written: usize) {
     let dir = tempfile::tempdir().unwrap();
-    let scenario =
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/paper/e8-launch-speed-dummy.yaml");
+    let scenario = Path::new(env!("CARGO_MANIFEST_DIR")).join(file);
     let out = |name: &str, jobs: &str| {
         let o = dir.path().join(name);
         let st = std::process::Command::new(env!("CARGO_BIN_EXE_pedimpact"))
@@ -182,5 +192,5 @@ fn dummy_runs_give_the_same_bytes_for_one_and_two_threads() {
         o
     };
     let (a, b) = (out("a", "1"), out("b", "2"));
-    common::assert_same_files(&a, &b, 5 + 2, "--jobs 1 and --jobs 2");
+    common::assert_same_files(&a, &b, files_written, "--jobs 1 and --jobs 2");
 }

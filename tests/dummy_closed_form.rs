@@ -87,14 +87,17 @@ fn e2_dummy_deceleration_within_0_7_percent() {
 
 /// E3–E7 from one batch; returns (E5 slope error %, E6 slope error %, worst E7 error %).
 fn e3_e7() -> (f64, f64, f64) {
-    let results = run_scenario("e3-e7-launch-angle-dummy.yaml");
+    e3_e7_of(&run_scenario("e3-e7-launch-angle-dummy.yaml"))
+}
+
+fn e3_e7_of(results: &[RunResult]) -> (f64, f64, f64) {
     assert_eq!(results.len(), 17);
     let v = 30.0 * MPH;
     let mu: f64 = 0.6;
     let mut w7 = 0.0f64;
     let (mut dvz, mut dvx, mut searle_x, mut travel) = (vec![], vec![], vec![], vec![]);
     let (mut kin_z, mut kin_x) = (vec![], vec![]);
-    for r in &results {
+    for r in results {
         let th = param(r, "launch.angle");
         let cf = launch_closed_form(v, th, mu);
         let (e3, e4, e7) = (
@@ -125,7 +128,7 @@ fn e3_e7() -> (f64, f64, f64) {
             travel.push(metric(r, "total_travel_m"));
         }
     }
-    worst_health(&results);
+    worst_health(results);
     let (s5, _) = fit(&dvz, &dvx);
     let (s6, _) = fit(&searle_x, &travel);
     let (e5, e6) = (pct(-s5, mu), pct(s6, v * v / (2.0 * G * mu)));
@@ -166,6 +169,42 @@ fn e7_dummy_total_travel_within_3_percent_of_eq_48() {
 /// `friction_model: simplified` gives +2.41 %, so it is not Coulomb's per-point friction; E6 also
 /// moves by several percent with the solver settings (a tumbling multibody), so one run per angle does not
 /// resolve it to 0.6 %.
+/// How E5–E7 move with the solver's convergence (`cargo test --release --test dummy_closed_form solver --
+/// --nocapture` prints them). Better converged, more of the light head and heels
+/// stick at landing, so the dummy departs further from the point-mass closed forms: measured 2026-12-14,
+/// (E5, E6, E7 worst) = (−5.04, +1.85, 2.82) % as shipped (1 ms, 4 substeps, 4 PGS, 300 Hz); (−5.93,
+/// +2.68, 3.43) at 4000 Hz / 8 PGS; (−8.59, +5.30, 5.85) at 8 substeps / 16 PGS; (−9.58, +4.48, 4.27) at
+/// 0.5 ms / 8 substeps / 8 PGS / 1000 Hz. The shipped settings come from impact-probe.md's solver-health
+/// study, not from these figures. Checks what the README says of them: at every setting the dummy takes
+/// less horizontal impulse at landing than mu·Δv_z (E5 < 0) and travels farther than Searle's point mass
+/// (E6 > 0), and every better-converged setting departs further in E6 than the shipped one.
+#[test]
+fn solver_convergence_moves_e5_to_e7() {
+    use pedimpact::units::{Frequency, Time};
+    let variants: [(&str, f64, u32, u32, f64); 4] = [
+        ("shipped", 1e-3, 4, 4, 300.0),
+        ("4000 Hz, 8 PGS", 1e-3, 4, 8, 4000.0),
+        ("8 substeps, 16 PGS", 1e-3, 8, 16, 300.0),
+        ("0.5 ms, 8 substeps, 8 PGS, 1000 Hz", 5e-4, 8, 8, 1000.0),
+    ];
+    let mut e6s = vec![];
+    for (name, dt, substeps, pgs, hz) in variants {
+        let results = common::run_scenario_with("e3-e7-launch-angle-dummy.yaml", |r| {
+            let i = &mut r.scenario.integrator;
+            (i.dt, i.substeps, i.pgs_iterations) = (Time(dt), substeps, pgs);
+            i.contact_frequency = Some(Frequency(hz));
+        });
+        let (e5, e6, e7) = e3_e7_of(&results);
+        eprintln!("solver {name}: E5 {e5:+.2} %, E6 {e6:+.2} %, E7 worst {e7:.2} %");
+        assert!(e5 < 0.0 && e6 > 0.0, "{name}: E5 {e5:+.2} %, E6 {e6:+.2} %");
+        e6s.push(e6);
+    }
+    assert!(
+        e6s[1..].iter().all(|&e| e > e6s[0]),
+        "E6 by setting: {e6s:?}"
+    );
+}
+
 #[test]
 #[ignore = "the default dummy misses E6 (+1.85 %, target 0.6 %): see the doc comment and the issue-4 report"]
 fn e6_dummy_travel_slope_within_0_6_percent() {

@@ -10,10 +10,19 @@ pub const MPH: f64 = 0.44704;
 
 /// Runs every run of `scenarios/paper/<file>` (no logs) and asserts each came to rest.
 pub fn run_scenario(file: &str) -> Vec<RunResult> {
+    run_scenario_with(file, |_| {})
+}
+
+/// As [`run_scenario`], with `change` applied to every expanded run first (e.g. other solver settings).
+pub fn run_scenario_with(
+    file: &str,
+    change: impl Fn(&mut pedimpact::scenario::RunSpec),
+) -> Vec<RunResult> {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("scenarios/paper")
         .join(file);
-    let runs = batch::expand(&[path]).expect("shipped scenario loads");
+    let mut runs = batch::expand(&[path]).expect("shipped scenario loads");
+    runs.iter_mut().for_each(change);
     let dir = tempfile::tempdir().unwrap();
     let opts = BatchOptions {
         out_dir: dir.path().to_owned(),

@@ -165,7 +165,8 @@ fn e7_dummy_total_travel_within_3_percent_of_eq_48() {
 /// head to 0.175 and the heels to 0.29–0.30 (whole body 0.545): the light head and feet, pivoting on the
 /// neck and ankles, are spun until their contacts stick. Better converged (16 PGS iterations, 8 substeps)
 /// the heels stick sooner, not later (25°: 0.29–0.34; 45°: 0.11–0.16), so it is not under-convergence:
-/// it is the multibody's mechanics, which Searle's point mass does not have.
+/// it is the multibody's mechanics, which Searle's point mass does not have (`tests/landing_spin.rs` checks
+/// the mechanism on a lone ball against the rigid-impact closed form).
 /// `friction_model: simplified` gives +2.41 %, so it is not Coulomb's per-point friction; E6 also
 /// moves by several percent with the solver settings (a tumbling multibody), so one run per angle does not
 /// resolve it to 0.6 %.

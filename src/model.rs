@@ -96,15 +96,12 @@ pub fn compile(run: &RunSpec) -> Model {
             match v.as_f64() {
                 Some(x) => Parameter::number(path.clone(), x, scenario::field_unit(s, path)),
                 // A named value (a preset, pose, sex, friction model) or a flag.
-                None => Parameter {
-                    path: path.clone(),
-                    value_si: f64::NAN,
-                    unit: String::new(),
-                    value_text: v
-                        .as_str()
+                None => Parameter::text(
+                    path.clone(),
+                    v.as_str()
                         .map(str::to_string)
                         .unwrap_or_else(|| v.to_string()),
-                },
+                ),
             }
         })
         .collect();

@@ -130,6 +130,16 @@ impl Parameter {
         }
     }
 
+    /// A named parameter (`vehicle.preset` = `generic-suv`): no SI value, no unit.
+    pub fn text(path: impl Into<String>, value_text: impl Into<String>) -> Parameter {
+        Parameter {
+            path: path.into(),
+            value_si: f64::NAN,
+            unit: String::new(),
+            value_text: value_text.into(),
+        }
+    }
+
     /// Whether the value is a name (`value_text`) rather than a number.
     pub fn is_text(&self) -> bool {
         !self.value_text.is_empty()

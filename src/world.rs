@@ -181,7 +181,9 @@ pub fn build(model: &Model) -> World {
 }
 
 /// The material every pedestrian collider carries (see the module doc).
-fn pedestrian_material(c: ColliderBuilder) -> ColliderBuilder {
+/// The material of every pedestrian collider (see the module doc): friction 1 (`Multiply`), restitution 0
+/// (`Max`), so a contact takes the other surface's pair coefficients.
+pub fn pedestrian_material(c: ColliderBuilder) -> ColliderBuilder {
     c.friction(1.0)
         .friction_combine_rule(CoefficientCombineRule::Multiply)
         .restitution(0.0)

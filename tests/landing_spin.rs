@@ -26,15 +26,9 @@ fn land(vx: f64, vz: f64) -> (f64, f64) {
     for c in old {
         w.physics.remove_collider(c);
     }
-    // A solid ball, with the pedestrian material of every pedestrian collider (friction 1, multiplied by
-    // the ground's 0.6).
+    // A solid ball with the material of every pedestrian collider (its friction 1 times the ground's 0.6).
     w.physics.insert_collider(
-        ColliderBuilder::ball(RADIUS_M)
-            .mass(MASS_KG)
-            .friction(1.0)
-            .friction_combine_rule(CoefficientCombineRule::Multiply)
-            .restitution(0.0)
-            .restitution_combine_rule(CoefficientCombineRule::Max),
+        world::pedestrian_material(ColliderBuilder::ball(RADIUS_M).mass(MASS_KG)),
         Some(puck),
     );
     w.physics.gravity = Vector::ZERO;

@@ -41,12 +41,7 @@ fn header() -> RunHeader {
                 value_text: String::new(),
             },
             Parameter::number("puck.mass", 10.0, "kg"),
-            Parameter {
-                path: "vehicle.preset".into(),
-                value_si: f64::NAN,
-                unit: String::new(),
-                value_text: "generic-suv".into(),
-            },
+            Parameter::text("vehicle.preset", "generic-suv"),
         ],
         seed: 0xDEAD_BEEF_1234_5678,
         tool_version: "pedimpact 0.1.0".into(),

@@ -150,3 +150,57 @@ fn adaptive_is_the_fixed_run_until_its_first_switch_and_never_solves_a_vehicle_c
         );
     }
 }
+
+/// The way back: a car braking at 0.1 g (gentler than the ground's 0.511 g) catches up with the puck it
+/// threw ahead (restitution 0.5 against the car: the puck leaves at about 1.5 times the car's speed), again
+/// and again. Every return to the impact settings comes before the contact it is for, and every step at the
+/// free settings is free of vehicle contacts.
+#[test]
+fn a_second_approach_brings_the_impact_settings_back_before_the_second_contact() {
+    let text = "name: way-back\nseed: 0\n\
+        pedestrian: {model: puck, mass: 49 lb, radius: 0.15 m, thickness: 5.83 ft, rotation: locked,\n\
+          position: {x: 0 m, y: 0 m, z: 0 m}}\n\
+        vehicle: {preset: crown-victoria-2005, speed: 30 mph, braking: 0.1 g, gap: 0.1 m}\n\
+        contact:\n  pedestrian_ground: {friction: 0.511, restitution: 0}\n  \
+          pedestrian_vehicle: {friction: 0.5, restitution: 0.5}\n\
+        integrator: {dt: 1 ms, substeps: 4, duration: 4 s, phases: adaptive}\n";
+    let r = scenario::load_str(Path::new("way-back.yaml"), text)
+        .expect("scenario")
+        .remove(0);
+    let (o, s) = simulate(&r, Phases::Adaptive);
+    let sw = switches(&o);
+    assert!(
+        sw.len() >= 3 && sw[0].1 && !sw[1].1 && sw[2].1,
+        "free, back to impact, free again: {sw:?}"
+    );
+    let free = free_steps(&o, &s);
+    for (k, f) in free.iter().enumerate() {
+        assert!(
+            !(f & s.vehicle_contact[k]),
+            "a vehicle contact at free settings, step {}",
+            k + 1
+        );
+    }
+    // The second approach ends in contact: some step between the return and the next switch to free
+    // touches the vehicle, and the steps before the return (since the first switch) do not.
+    let step_of = |t: f64| {
+        s.time_ns
+            .iter()
+            .position(|&n| n as f64 * 1e-9 > t + 1e-9)
+            .unwrap()
+    };
+    let (back, again) = (step_of(sw[1].0), step_of(sw[2].0));
+    assert!(
+        s.vehicle_contact[back..=again].iter().any(|c| *c),
+        "the car reaches the puck again after {:.3} s",
+        sw[1].0
+    );
+    assert!(
+        !s.vehicle_contact[step_of(sw[0].0)..back].iter().any(|c| *c),
+        "no contact during the free stretch"
+    );
+    assert!(
+        sw[1].0 > 1.0,
+        "the return is a second approach, not the first impact's tail: {sw:?}"
+    );
+}

@@ -18,12 +18,12 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def one_run_copy(src, dst, speed=None, adaptive=False):
+def one_run_copy(src, dst, speed=None, phases=None):
     """The shipped file without its sweep and perturbation blocks (one nominal run) and without `subject:`
-    lines (the human subject, the only one c69f579 knows); `speed` replaces the vehicle's speed; `adaptive`
-    adds `integrator.phases: adaptive` (a key c69f579 does not know: for the new binary only)."""
+    lines (the human subject, the only one c69f579 knows); `speed` replaces the vehicle's speed; `phases`
+    adds `integrator.phases: <phases>` (a key c69f579 does not know: for the new binary only)."""
     out, skip, block = [], False, None
-    for ln in strip_subject(open(os.path.join(ROOT, src)), adaptive):
+    for ln in strip_subject(open(os.path.join(ROOT, src)), phases):
         if re.match(r"^[A-Za-z_]", ln):
             block = ln.split(":")[0]
             skip = block in ("sweep", "perturb")
@@ -36,21 +36,21 @@ def one_run_copy(src, dst, speed=None, adaptive=False):
         f.writelines(out)
 
 
-def strip_subject(lines, adaptive=False):
-    """The lines without `subject:` (the human subject on both binaries), with `phases: adaptive` after
+def strip_subject(lines, phases=None):
+    """The lines without `subject:` (the human subject on both binaries), with `phases: <phases>` after
     `integrator:` when asked."""
     for ln in lines:
         if re.match(r"^\s+subject:", ln):
             continue
         yield ln
-        if adaptive and re.match(r"^integrator:", ln):
-            yield "  phases: adaptive\n"
+        if phases and re.match(r"^integrator:", ln):
+            yield f"  phases: {phases}\n"
 
 
-def like_case(src, dst, adaptive=False):
+def like_case(src, dst, phases=None):
     """The estimate case without `subject:` lines (the human subject on both binaries)."""
     with open(dst, "w") as f:
-        f.writelines(strip_subject(open(os.path.join(ROOT, src)), adaptive))
+        f.writelines(strip_subject(open(os.path.join(ROOT, src)), phases))
 
 
 def timed(cmd, cpus=None):
@@ -112,16 +112,16 @@ def callgrind_ir(binary, files, tmp):
     return int(m.group(1)) if m else float("nan")
 
 
-# The variants: c69f579, this checkout as shipped (integrator.phases: fixed), this checkout with
-# `phases: adaptive` (vehicle workloads only; the same files otherwise).
-VARIANTS = ("base", "new", "adaptive")
+# The variants: c69f579, this checkout as shipped (integrator.phases: adaptive, the default since
+# 2026-12-22), this checkout with `phases: fixed` (vehicle workloads only; the same files otherwise).
+VARIANTS = ("base", "new", "fixed")
 
 
 def main():
     base, new, reps, samples, est_reps = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
     peer_dir = sys.argv[6] if len(sys.argv) > 7 else None
     peer_py = sys.argv[7] if len(sys.argv) > 7 else None
-    bins = dict(base=base, new=new, adaptive=new)
+    bins = dict(base=base, new=new, fixed=new)
     cg = os.environ.get("SPEED_CALLGRIND", "0") == "1"
     tmp = tempfile.mkdtemp(prefix="speed-vs-baseline-")
     try:
@@ -131,13 +131,13 @@ def main():
                 fs = {}
                 for v in VARIANTS:
                     f = os.path.join(tmp, f"e9-s{n}-{mph}mph-{v}.yaml")
-                    one_run_copy(f"scenarios/paper/e9-scenario-{n}.yaml", f, f"{mph} mph", v == "adaptive")
+                    one_run_copy(f"scenarios/paper/e9-scenario-{n}.yaml", f, f"{mph} mph", "fixed" if v == "fixed" else None)
                     fs[v] = [f]
                 wl.append((f"E9 s{n} {mph} mph", fs))
         fs = {}
         for v in VARIANTS:
             f = os.path.join(tmp, f"side-on-{v}.yaml")
-            one_run_copy("scenarios/validation/side-on-sedan-40kmh.yaml", f, None, v == "adaptive")
+            one_run_copy("scenarios/validation/side-on-sedan-40kmh.yaml", f, None, "fixed" if v == "fixed" else None)
             fs[v] = [f]
         wl.append(("side-on sedan 40 km/h", fs))
         f = os.path.join(tmp, "e7.yaml")
@@ -151,10 +151,10 @@ def main():
             wl_run = wl
         print(f"{reps} repetitions per variant, alternating (the order rotates), medians; one thread, no logs; "
               "CPU = the child's user + system time (getrusage) / simulated time (end_time_s)")
-        cols = "| workload | simulated s base / new / adaptive | CPU s per simulated s: base | new (fixed) | new adaptive | **new/base** | **adaptive/base** |"
+        cols = "| workload | simulated s base / new / fixed | CPU s per simulated s: base | new (as shipped: adaptive) | new, phases: fixed | **new/base** | **fixed/base** |"
         if cg:
-            cols += " instructions per simulated s, base, G | **new/base** | **adaptive/base** |"
-        print(cols + " throw base / new / adaptive, m |")
+            cols += " instructions per simulated s, base, G | **new/base** | **fixed/base** |"
+        print(cols + " throw base / new / fixed, m |")
         print("|---" * (cols.count("|")) + "|")
         tot = {v: [0.0, 0.0] for v in VARIANTS}  # E9: CPU, simulated
         tot_ir = {v: 0.0 for v in VARIANTS}
@@ -169,7 +169,7 @@ def main():
                     last[v] = r
             m = {v: med(per[v]) for v in vs}
             # callgrind for the vehicle workloads (E7's 54 s simulated would take minutes under it).
-            ir = {v: callgrind_ir(bins[v], fs[v], tmp) for v in vs} if cg and "adaptive" in fs else {}
+            ir = {v: callgrind_ir(bins[v], fs[v], tmp) for v in vs} if cg and "fixed" in fs else {}
             if name.startswith("E9"):
                 for v in vs:
                     tot[v][0] += m[v] * last[v]["sim_s"]
@@ -179,34 +179,35 @@ def main():
             th = lambda v: (f"{last[v]['throw'][0]:.2f}" if len(last[v]["throw"]) == 1 and last[v]["throw"][0] == last[v]["throw"][0] else "-") if v in last else "-"
             sims = " / ".join("%.2f" % last[v]["sim_s"] for v in vs)
             row = (f"| {name} | {sims} | {m['base']:.3f} | {m['new']:.3f} | "
-                   f"{g(m, 'adaptive', '{:.3f}')} | **{m['new'] / m['base']:.2f}** | "
-                   f"{'**%.2f**' % (m['adaptive'] / m['base']) if 'adaptive' in m else '-'} |")
+                   f"{g(m, 'fixed', '{:.3f}')} | **{m['new'] / m['base']:.2f}** | "
+                   f"{'**%.2f**' % (m['fixed'] / m['base']) if 'fixed' in m else '-'} |")
             if cg and ir:
                 # Per simulated second (a variant may come to rest at another time).
                 ips = {v: ir[v] / last[v]["sim_s"] for v in vs}
                 row += (f" {ips['base'] / 1e9:.3f} | **{ips['new'] / ips['base']:.3f}** | "
-                        f"**{ips['adaptive'] / ips['base']:.3f}** |")
+                        f"**{ips['fixed'] / ips['base']:.3f}** |")
             elif cg:
                 row += " - | - | - |"
-            print(row + f" {th('base')} / {th('new')} / {th('adaptive')} |", flush=True)
+            print(row + f" {th('base')} / {th('new')} / {th('fixed')} |", flush=True)
         if tot["base"][1] > 0:
             c = {v: tot[v][0] / tot[v][1] for v in VARIANTS}
             sims = " / ".join("%.2f" % tot[v][1] for v in VARIANTS)
             row = (f"| the 8 E9 members together | {sims} | {c['base']:.3f} | "
-                   f"{c['new']:.3f} | {c['adaptive']:.3f} | **{c['new'] / c['base']:.2f}** | **{c['adaptive'] / c['base']:.2f}** |")
+                   f"{c['new']:.3f} | {c['fixed']:.3f} | **{c['new'] / c['base']:.2f}** | **{c['fixed'] / c['base']:.2f}** |")
             if cg:
                 ips = {v: tot_ir[v] / tot[v][1] for v in VARIANTS}
                 row += (f" {ips['base'] / 1e9:.3f} | **{ips['new'] / ips['base']:.3f}** | "
-                        f"**{ips['adaptive'] / ips['base']:.3f}** |")
+                        f"**{ips['fixed'] / ips['base']:.3f}** |")
             print(row + " |", flush=True)
 
         if samples > 0:
             cases = {}
-            for v in ("base", "adaptive"):
+            for v in ("base", "new"):
                 cases[v] = os.path.join(tmp, f"case-{v}.yaml")
-                like_case("scenarios/cases/crown-victoria-table4-throw.yaml", cases[v], v == "adaptive")
+                like_case("scenarios/cases/crown-victoria-table4-throw.yaml", cases[v])
             if os.environ.get("SPEED_ESTIMATE_FIXED", "0") == "1":
-                cases["new"] = cases["base"]
+                cases["fixed"] = os.path.join(tmp, "case-fixed.yaml")
+                like_case("scenarios/cases/crown-victoria-table4-throw.yaml", cases["fixed"], "fixed")
             res = {v: [] for v in cases}
             vs = list(cases)
             for rep in range(est_reps):

@@ -735,11 +735,11 @@ figures:
   reason: "E9's full sweep (1240 runs) on subject test_dummy (no shoulder girdle, docs/subjects.md): 4c104e4's figures to the digit; bootstrap band over members"
 - id: e9.s1.full.worst_health
   set: full
-  value: 3.3831118566221736
-  band: 0.231734523126744
+  value: 3.819834225657894
+  band: 0.33350688837997206
   unit: mm
-  commit: d31a78b
-  reason: "E9's full sweep (1240 runs) on subject test_dummy (no shoulder girdle, docs/subjects.md): 4c104e4's figures to the digit; bootstrap band over members"
+  commit: cb3d23e
+  reason: "moved with integrator.phases adaptive the default: the free phase's 4 PGS let a joint gap reach 3.82 mm (fixed 3.38); the 2 mm bumper chaos control at fixed settings gives 3.44 mm (docs/performance.md)"
 - id: e9.s2.full.fit_a
   set: full
   value: 4.997957860145159
@@ -875,11 +875,11 @@ figures:
   reason: "E9's full sweep (1240 runs) on subject test_dummy (no shoulder girdle, docs/subjects.md): 4c104e4's figures to the digit; bootstrap band over members"
 - id: e9.s3.full.worst_health
   set: full
-  value: 3.602546908871636
-  band: 0.44012072248010725
+  value: 4.766595261442647
+  band: 1.2182956370532259
   unit: mm
-  commit: d31a78b
-  reason: "E9's full sweep (1240 runs) on subject test_dummy (no shoulder girdle, docs/subjects.md): 4c104e4's figures to the digit; bootstrap band over members"
+  commit: cb3d23e
+  reason: "moved with integrator.phases adaptive the default: 43 mph m03's head-to-ground strike solved at the free phase's 4 PGS, its joint gap 3.39 -> 4.77 mm; the 2 mm bumper chaos control at fixed settings gives 6.78 mm (docs/performance.md)"
 - id: e9.s4.full.fit_a
   set: full
   value: 4.9019335941804645

@@ -1,4 +1,4 @@
-//! Phase-adaptive solving (`integrator.phases: adaptive`): which solver settings each step of a vehicle
+//! Phase-adaptive solving (`integrator.phases: adaptive`, the default): which solver settings each step of a vehicle
 //! run is solved at. The scenario's `integrator` block gives the impact's settings; the free phase (the
 //! pedestrian in flight, sliding, tumbling, at rest, away from the vehicle) runs at the dummy-only
 //! experiments' validated iteration count and prediction distance ([`FREE_PGS_ITERATIONS`],

@@ -25,16 +25,15 @@ pub enum FrictionModel {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum Phases {
-    /// Every step at the `integrator` block's settings. The default until E9's full ledger set has been
-    /// re-run with `adaptive` (its CI set holds with it: docs/performance.md).
-    #[default]
+    /// Every step at the `integrator` block's settings.
     Fixed,
     /// The block's settings while the vehicle touches or nears the pedestrian (and before its first
     /// contact), the dummy-only experiments' validated iterations and prediction (4 PGS, 20 mm, never
     /// above the block's; the block's contact softness and substeps) otherwise. No effect without a
     /// vehicle. On E9's CI subset it moved the throws by 0.9 % on average against the 6.8 % of a 2 mm
     /// shift of the bumper, every ledger figure within its band, for 0.87× the instructions
-    /// (docs/performance.md).
+    /// (docs/performance.md). The default.
+    #[default]
     Adaptive,
 }
 
@@ -213,9 +212,9 @@ pub struct Integrator {
     /// at no measurable cost.
     #[serde(default)]
     pub contact_recycling: bool,
-    /// `fixed` (default): every step at this block's settings; `adaptive`: this block's settings while the
-    /// vehicle touches or nears the pedestrian, E1–E8's validated iterations otherwise
-    /// (`src/run/phases.rs`).
+    /// `adaptive` (default): this block's settings while the vehicle touches or nears the pedestrian,
+    /// E1–E8's validated iterations otherwise (`src/run/phases.rs`); `fixed`: this block's settings at
+    /// every step.
     #[serde(default)]
     pub phases: Phases,
 }

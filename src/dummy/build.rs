@@ -6,7 +6,7 @@
 //! mass as its own frame on `/tf`. Also the support: gravity off on the segments until released.
 
 use super::anthropometry::ZeroShape;
-use super::compile::{DummyModel, SEGMENT_SOFT_CCD_M};
+use super::compile::{DummyModel, JointSolver, SEGMENT_SOFT_CCD_M};
 use super::joints::{JointKind, Side, JOINTS};
 use super::passive::PassiveMoment;
 use crate::core::trace::{BodyInfo, BodyRole, Pose as TracePose, ShapeGeometry, ShapeInfo};
@@ -45,6 +45,9 @@ pub struct DummyWorld {
     /// Per joint: the passive torque now applied to its child segment (world frame, N·m; the parent
     /// carries its reaction), so the next step can replace it without touching other torques.
     pub passive_torque_nm: Vec<Vector>,
+    /// The joints as one reduced-coordinate multibody instead ([`JointSolver::Multibody`], probe only;
+    /// `joints` is then empty).
+    pub multibody: Option<super::multibody::MultibodyJoints>,
 }
 
 /// The limits of one joint's free angular axes and which of them are given to rapier.
@@ -172,6 +175,7 @@ pub fn insert(world: &mut World, model: &DummyModel, velocity_mps: [f64; 3]) -> 
     }
 
     let mut joints = Vec::new();
+    let mut multibody_joints = Vec::new();
     let mut limits = Vec::new();
     for jm in &model.joints {
         let def = &JOINTS[jm.index];
@@ -254,13 +258,24 @@ pub fn insert(world: &mut World, model: &DummyModel, velocity_mps: [f64; 3]) -> 
             limits_rad: jm.limits_rad,
             enabled: (1u8 << def.dofs()) - 1,
         });
-        joints.push(world.physics.impulse_joints.insert(
-            seg_handles[jm.parent],
-            seg_handles[jm.child],
-            b.build(),
-            true,
-        ));
+        let (h1, h2) = (seg_handles[jm.parent], seg_handles[jm.child]);
+        match model.joint_solver {
+            JointSolver::Impulse => {
+                joints.push(world.physics.impulse_joints.insert(h1, h2, b.build(), true))
+            }
+            JointSolver::Multibody { .. } => multibody_joints.push((h1, h2, b.build())),
+        }
     }
+    let multibody = match model.joint_solver {
+        JointSolver::Impulse => None,
+        JointSolver::Multibody { implicit_springs } => Some(super::multibody::insert(
+            &mut world.physics,
+            model,
+            multibody_joints,
+            implicit_springs,
+            v(velocity_mps),
+        )),
+    };
 
     // The whole-body centre of mass as a frame of its own: a kinematic body with no collider.
     let c = super::pose::com(body, &model.initial_poses);
@@ -294,6 +309,7 @@ pub fn insert(world: &mut World, model: &DummyModel, velocity_mps: [f64; 3]) -> 
         limit_misses: 0,
         passive: model.joints.iter().map(|j| j.passive).collect(),
         passive_torque_nm: vec![Vector::ZERO; model.joints.len()],
+        multibody,
     }
 }
 
@@ -322,24 +338,30 @@ fn girdle_slide(
 /// Distance between a joint's two world anchors, m, less the travel its free linear axis allows (the
 /// shoulder girdle's slides along frame 1's z and x within their limits are motion, not a gap).
 pub fn joint_gap(physics: &PhysicsWorld, j: &ImpulseJoint) -> f64 {
-    let (b1, b2) = (&physics.bodies[j.body1()], &physics.bodies[j.body2()]);
-    let a1 = b1
-        .position()
-        .transform_point(j.data.local_frame1.translation);
-    let a2 = b2
-        .position()
-        .transform_point(j.data.local_frame2.translation);
+    gap_between(physics, j.body1(), j.body2(), &j.data)
+}
+
+/// [`joint_gap`] of a joint `data` between bodies `h1` and `h2` (an impulse or a multibody joint).
+pub fn gap_between(
+    physics: &PhysicsWorld,
+    h1: RigidBodyHandle,
+    h2: RigidBodyHandle,
+    data: &GenericJoint,
+) -> f64 {
+    let (b1, b2) = (&physics.bodies[h1], &physics.bodies[h2]);
+    let a1 = b1.position().transform_point(data.local_frame1.translation);
+    let a2 = b2.position().transform_point(data.local_frame2.translation);
     let mut d = a2 - a1;
     for (mask, axis, unit) in [
         (JointAxesMask::LIN_Z, JointAxis::LinZ, Vector::Z),
         (JointAxesMask::LIN_X, JointAxis::LinX, Vector::X),
     ] {
-        if j.data.locked_axes.contains(mask) {
+        if data.locked_axes.contains(mask) {
             continue;
         }
-        let u = (b1.position().rotation * j.data.local_frame1.rotation) * unit;
+        let u = (b1.position().rotation * data.local_frame1.rotation) * unit;
         let along = d.dot(u);
-        let allowed = match j.data.limits(axis) {
+        let allowed = match data.limits(axis) {
             Some(l) => along.clamp(l.min, l.max),
             None => along,
         };
@@ -350,10 +372,20 @@ pub fn joint_gap(physics: &PhysicsWorld, j: &ImpulseJoint) -> f64 {
 
 /// The world orientations of a joint's two frames (on body 1 and on body 2).
 pub fn joint_frames(physics: &PhysicsWorld, j: &ImpulseJoint) -> (Rotation, Rotation) {
-    let (b1, b2) = (&physics.bodies[j.body1()], &physics.bodies[j.body2()]);
+    frames_between(physics, j.body1(), j.body2(), &j.data)
+}
+
+/// [`joint_frames`] of a joint `data` between bodies `h1` and `h2` (an impulse or a multibody joint).
+pub fn frames_between(
+    physics: &PhysicsWorld,
+    h1: RigidBodyHandle,
+    h2: RigidBodyHandle,
+    data: &GenericJoint,
+) -> (Rotation, Rotation) {
+    let (b1, b2) = (&physics.bodies[h1], &physics.bodies[h2]);
     (
-        b1.position().rotation * j.data.local_frame1.rotation,
-        b2.position().rotation * j.data.local_frame2.rotation,
+        b1.position().rotation * data.local_frame1.rotation,
+        b2.position().rotation * data.local_frame2.rotation,
     )
 }
 

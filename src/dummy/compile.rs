@@ -155,6 +155,24 @@ pub struct DummyModel {
     /// default, `hinge`) for a pure hinge. Not on by default: with it, 2 of E9's 140 test members fall below
     /// Searle's minimum (docs/side-on-cause.md, "Session 4").
     pub knee_lateral: Option<KneeLateral>,
+    /// How rapier solves the joints: impulse joints (the default, and the only choice a scenario has) or,
+    /// for the measurement probe `examples/multibody_probe.rs` only, reduced-coordinate multibody joints
+    /// ([`JointSolver::Multibody`], `src/dummy/multibody.rs`; docs/performance.md).
+    pub joint_solver: JointSolver,
+}
+
+/// The joint formulation rapier solves ([`DummyModel::joint_solver`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum JointSolver {
+    /// One impulse joint per anatomical joint: the locked axes are constraint rows (the default).
+    #[default]
+    Impulse,
+    /// Probe only: one multibody (free-floating root: the pelvis) with reduced-coordinate joints, so the
+    /// locked axes are no constraints at all. `implicit_springs`: the springs and dampers go into the
+    /// generalized dynamics (rapier's implicit joint springs and joint damping, MuJoCo's approach: only the
+    /// limits and the contacts are constraints); `false`: ForceBased position motors, constraint rows as
+    /// with impulse joints.
+    Multibody { implicit_springs: bool },
 }
 
 impl DummyModel {
@@ -266,6 +284,7 @@ impl DummyModel {
                 spec::Knees::Hinge => None,
                 spec::Knees::LateralBending => Some(KneeLateral::literature()),
             },
+            joint_solver: JointSolver::Impulse,
         }
     }
 }

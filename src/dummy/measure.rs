@@ -14,6 +14,7 @@
 //! is their accuracy, the counterpart of the contacts' penetration (MuJoCo's constraint violation).
 
 use super::build::{joint_angles_rad, joint_gap, DummyWorld};
+use super::multibody::MultibodyJoints;
 use crate::core::trace::{BodyState, Metric, PutMetric};
 use crate::core::world::{StepView, GROUND};
 
@@ -28,13 +29,17 @@ pub struct SolverHealth {
     pub max_penetration_self_m: f64,
     /// Per dummy joint: its limits and the largest excess beyond them so far.
     pub joint_limit_excess: Vec<JointLimitExcess>,
+    /// The dummy's multibody joints, if it has them instead of impulse joints (probe only).
+    multibody: Option<MultibodyJoints>,
 }
 
 /// One dummy joint's limits and its largest excess beyond them.
 #[derive(Clone, Debug)]
 pub struct JointLimitExcess {
     pub name: &'static str,
-    handle: rapier3d_f64::prelude::ImpulseJointHandle,
+    /// The impulse joint; None: joint `index` of the dummy's multibody.
+    handle: Option<rapier3d_f64::prelude::ImpulseJointHandle>,
+    index: usize,
     dofs: usize,
     limits_rad: [[f64; 2]; 3],
     /// The largest angle beyond a limit so far, rad (≥ 0).
@@ -45,12 +50,13 @@ impl SolverHealth {
     /// The health of a run; with a dummy, its joints' limit excess is measured too.
     pub fn new(dummy: Option<&DummyWorld>) -> Self {
         let joint_limit_excess = dummy.map_or(Vec::new(), |d| {
-            d.joints
+            d.limits
                 .iter()
-                .zip(&d.limits)
-                .map(|(h, l)| JointLimitExcess {
+                .enumerate()
+                .map(|(index, l)| JointLimitExcess {
                     name: l.name,
-                    handle: *h,
+                    handle: d.joints.get(index).copied(),
+                    index,
                     dofs: l.dofs,
                     limits_rad: l.limits_rad,
                     max_rad: 0.0,
@@ -59,6 +65,7 @@ impl SolverHealth {
         });
         SolverHealth {
             joint_limit_excess,
+            multibody: dummy.and_then(|d| d.multibody.clone()),
             ..Default::default()
         }
     }
@@ -70,11 +77,18 @@ impl SolverHealth {
         for (_, j) in world.physics.impulse_joints.iter() {
             self.max_joint_gap_m = self.max_joint_gap_m.max(joint_gap(&world.physics, j));
         }
+        if let Some(m) = &self.multibody {
+            self.max_joint_gap_m = self.max_joint_gap_m.max(m.max_gap_m(&world.physics));
+        }
         for e in &mut self.joint_limit_excess {
-            let Some(j) = world.physics.impulse_joints.get(e.handle) else {
-                continue;
+            let a = match (e.handle, &self.multibody) {
+                (Some(h), _) => match world.physics.impulse_joints.get(h) {
+                    Some(j) => joint_angles_rad(&world.physics, j),
+                    None => continue,
+                },
+                (None, Some(m)) => m.angles_rad(&world.physics, e.index),
+                (None, None) => continue,
             };
-            let a = joint_angles_rad(&world.physics, j);
             for (ai, lim) in a.iter().zip(&e.limits_rad).take(e.dofs) {
                 e.max_rad = e.max_rad.max(lim[0] - ai).max(ai - lim[1]);
             }

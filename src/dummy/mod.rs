@@ -11,6 +11,7 @@ pub mod build;
 pub mod compile;
 pub mod joints;
 pub mod measure;
+pub mod multibody;
 pub mod passive;
 pub mod pose;
 pub mod spec;
@@ -19,7 +20,7 @@ pub mod step;
 pub use anthropometry::{Body, Sex};
 pub use build::DummyWorld;
 pub use compile::{
-    DummyModel, JointModel, KneeLateral, ShoulderGirdle, KNEE_LATERAL_FAILURE_DEG,
+    DummyModel, JointModel, JointSolver, KneeLateral, ShoulderGirdle, KNEE_LATERAL_FAILURE_DEG,
     KNEE_LATERAL_FAILURE_MOMENT_NM, SEGMENT_SOFT_CCD_M, SHOULDER_GIRDLE_DAMPING_NS_PER_M,
     STANDING_ARM_ABDUCTION_RAD,
 };

@@ -26,6 +26,9 @@ impl DummyWorld {
         if !self.dynamic_limits {
             return;
         }
+        if self.multibody.is_some() {
+            return self.multibody_before_step(physics);
+        }
         let dt = physics.integration_parameters.dt;
         for (h, st) in self.joints.iter().zip(self.limits.iter_mut()) {
             let Some(j) = physics.impulse_joints.get(*h) else {
@@ -164,10 +167,11 @@ impl DummyWorld {
 
     /// The largest distance between the two anchors of any of the dummy's joints, m.
     pub fn max_joint_gap_m(&self, physics: &PhysicsWorld) -> f64 {
+        let multibody = self.multibody.as_ref().map_or(0.0, |m| m.max_gap_m(physics));
         self.joints
             .iter()
             .filter_map(|h| physics.impulse_joints.get(*h))
             .map(|j| joint_gap(physics, j))
-            .fold(0.0, f64::max)
+            .fold(multibody, f64::max)
     }
 }

@@ -246,7 +246,7 @@ fn readings(runs: &[RunSpec]) {
             for (k, r) in mbj.joints.iter().enumerate() {
                 let (mb, id) = s.physics.multibody_joints.get(r.handle).expect("joint");
                 let data = &mb.link(id).expect("link").joint().data;
-                let gap = pedimpact::dummy::build::gap_between(&s.physics, r.parent, r.child, data);
+                let gap = pedimpact::dummy::pose::gap_between(&s.physics, r.parent, r.child, data);
                 if gap > worst_gap.0 {
                     worst_gap = (gap, format!("{} ({})", d.limits[k].name, m.run_id));
                 }

@@ -338,55 +338,12 @@ fn girdle_slide(
 /// Distance between a joint's two world anchors, m, less the travel its free linear axis allows (the
 /// shoulder girdle's slides along frame 1's z and x within their limits are motion, not a gap).
 pub fn joint_gap(physics: &PhysicsWorld, j: &ImpulseJoint) -> f64 {
-    gap_between(physics, j.body1(), j.body2(), &j.data)
-}
-
-/// [`joint_gap`] of a joint `data` between bodies `h1` and `h2` (an impulse or a multibody joint).
-pub fn gap_between(
-    physics: &PhysicsWorld,
-    h1: RigidBodyHandle,
-    h2: RigidBodyHandle,
-    data: &GenericJoint,
-) -> f64 {
-    let (b1, b2) = (&physics.bodies[h1], &physics.bodies[h2]);
-    let a1 = b1.position().transform_point(data.local_frame1.translation);
-    let a2 = b2.position().transform_point(data.local_frame2.translation);
-    let mut d = a2 - a1;
-    for (mask, axis, unit) in [
-        (JointAxesMask::LIN_Z, JointAxis::LinZ, Vector::Z),
-        (JointAxesMask::LIN_X, JointAxis::LinX, Vector::X),
-    ] {
-        if data.locked_axes.contains(mask) {
-            continue;
-        }
-        let u = (b1.position().rotation * data.local_frame1.rotation) * unit;
-        let along = d.dot(u);
-        let allowed = match data.limits(axis) {
-            Some(l) => along.clamp(l.min, l.max),
-            None => along,
-        };
-        d -= u * allowed;
-    }
-    d.length()
+    super::pose::gap_between(physics, j.body1(), j.body2(), &j.data)
 }
 
 /// The world orientations of a joint's two frames (on body 1 and on body 2).
 pub fn joint_frames(physics: &PhysicsWorld, j: &ImpulseJoint) -> (Rotation, Rotation) {
-    frames_between(physics, j.body1(), j.body2(), &j.data)
-}
-
-/// [`joint_frames`] of a joint `data` between bodies `h1` and `h2` (an impulse or a multibody joint).
-pub fn frames_between(
-    physics: &PhysicsWorld,
-    h1: RigidBodyHandle,
-    h2: RigidBodyHandle,
-    data: &GenericJoint,
-) -> (Rotation, Rotation) {
-    let (b1, b2) = (&physics.bodies[h1], &physics.bodies[h2]);
-    (
-        b1.position().rotation * data.local_frame1.rotation,
-        b2.position().rotation * data.local_frame2.rotation,
-    )
+    super::pose::frames_between(physics, j.body1(), j.body2(), &j.data)
 }
 
 /// rapier's limit reading (2·atan2(q_i, q_w), rad) of a joint's current relative rotation, per axis.

@@ -1,7 +1,8 @@
 //! The articulated pedestrian dummy, split by stage like every body kind: the tables — de Leva
 //! anthropometry scaled to height and mass ([`anthropometry`]), the joints and their ranges of motion
 //! ([`joints`]), the published passive joint moments ([`passive`]) — then [`spec`] (its scenario block) → [`pose`] (base poses, forward kinematics) →
-//! [`compile`] (the SI model: joints, initial poses, support, shoulder girdle) → [`build`] (its bodies,
+//! [`compile`] (the SI model: joints, initial poses, support, shoulder girdle) → [`multibody`] (probe only:
+//! the joints as one reduced-coordinate multibody) → [`build`] (its bodies,
 //! colliders and joints in a rapier world) → [`step`] (the per-step joint-limit update, the support's
 //! release, the centre-of-mass frame) → [`measure`]
 //! (solver health and landmarks while stepping). Each stage imports only `core` and the stages before it.

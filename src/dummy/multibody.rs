@@ -3,8 +3,8 @@
 //! joints. The pelvis is the root, free-floating (6 generalized coordinates); every other segment is a link
 //! whose joint has only its free axes as coordinates, so the locked axes cost no constraint rows and the
 //! joints cannot open (no joint gap). Owns the multibody's insertion (the same joint frames, limits and
-//! springs as the impulse joints, the same initial pose and velocity), its near-limit rows and the reading
-//! of its joints for the measurements.
+//! springs as the impulse joints, the same initial pose and velocity) and the reading of its joints (its
+//! near-limit rows are `step.rs`'s).
 //!
 //! What rapier's multibody joints (0.36.1, `dynamics/joint/multibody_joint/`) do differently:
 //! - a 3-dof (spherical) joint's coordinates are the integral of the relative angular velocity on frame 1's
@@ -17,8 +17,8 @@
 //!
 //! Not supported here: the published passive moments (`joint_moments: passive`; E1–E8 do not use them).
 
-use super::build::{frames_between, gap_between, DummyWorld, ANG_AXES, LIMIT_MARGIN_RAD, LIMIT_REACH_STEPS};
 use super::compile::DummyModel;
+use super::pose::{frames_between, gap_between};
 use rapier3d_f64::math::{Rotation, Vector};
 use rapier3d_f64::prelude::*;
 
@@ -178,47 +178,5 @@ impl MultibodyJoints {
                 gap_between(physics, r.parent, r.child, data)
             })
             .fold(0.0, f64::max)
-    }
-}
-
-impl DummyWorld {
-    /// [`DummyWorld::before_step`]'s near-limit rows for the multibody joints: the same rule on rapier's
-    /// multibody coordinates (the reading its limit rows act on; they too engage only at a substep that
-    /// starts past the limit).
-    pub(super) fn multibody_before_step(&mut self, physics: &mut PhysicsWorld) {
-        let Some(mbj) = &self.multibody else {
-            return;
-        };
-        let dt = physics.integration_parameters.dt;
-        for (k, st) in self.limits.iter_mut().enumerate() {
-            let r = mbj.joints[k];
-            let a = mbj.coords_rad(physics, k);
-            let w = physics.bodies[r.child].angvel() - physics.bodies[r.parent].angvel();
-            let reach = LIMIT_MARGIN_RAD + LIMIT_REACH_STEPS * w.length() * dt;
-            let mut want = 0u8;
-            let mut missed = false;
-            for (i, (ai, lim)) in a.iter().zip(&st.limits_rad).enumerate().take(st.dofs) {
-                if st.enabled & (1 << i) == 0 && !(*ai >= lim[0] && *ai <= lim[1]) {
-                    missed = true;
-                }
-                if !(*ai > lim[0] + reach && *ai < lim[1] - reach) {
-                    want |= 1 << i;
-                }
-            }
-            self.limit_misses += missed as u64;
-            if want == st.enabled {
-                continue;
-            }
-            let (mb, id) = physics.multibody_joints.get_mut(r.handle).expect("joint");
-            let data = &mut mb.link_mut(id).expect("link").joint.data;
-            for (i, axis) in ANG_AXES.iter().enumerate().take(st.dofs) {
-                if want & (1 << i) != 0 {
-                    data.set_limits(*axis, st.limits_rad[i]);
-                } else {
-                    data.limit_axes.remove((*axis).into());
-                }
-            }
-            st.enabled = want;
-        }
     }
 }

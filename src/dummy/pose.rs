@@ -5,11 +5,15 @@
 //! frame (see `anthropometry.rs`) when the dummy stands in the zero pose. A joint with rapier-axis angles θ
 //! turns the child relative to the parent by the rotation vector θ expressed in the joint frame R_j:
 //! Q_child = Q_parent · R_j · exp(θ) · R_j⁻¹.
+//!
+//! Also the same geometry read back from a rapier world: a joint's two frames and the gap between its
+//! anchors ([`frames_between`], [`gap_between`]), for impulse and multibody joints alike.
 
 use super::anthropometry::{Body, ZeroShape};
 use super::joints::JOINTS;
 use super::spec::BasePose;
 use rapier3d_f64::math::{Rotation, Vector};
+use rapier3d_f64::prelude::{GenericJoint, JointAxesMask, JointAxis, PhysicsWorld, RigidBodyHandle};
 
 /// World pose of one segment's centre-of-mass frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -293,4 +297,50 @@ pub fn rest_on_ground(body: &Body, axes: &mut [[f64; 3]], root: Rotation, keep: 
             axes[j][0] = best.1;
         }
     }
+}
+
+/// The world orientations of the two frames (on body 1 and on body 2) of a joint `data` between bodies `h1`
+/// and `h2` (an impulse or a multibody joint).
+pub fn frames_between(
+    physics: &PhysicsWorld,
+    h1: RigidBodyHandle,
+    h2: RigidBodyHandle,
+    data: &GenericJoint,
+) -> (Rotation, Rotation) {
+    let (b1, b2) = (&physics.bodies[h1], &physics.bodies[h2]);
+    (
+        b1.position().rotation * data.local_frame1.rotation,
+        b2.position().rotation * data.local_frame2.rotation,
+    )
+}
+
+/// Distance between the two world anchors of a joint `data` between bodies `h1` and `h2` (an impulse or a
+/// multibody joint), m, less the travel its free linear axes allow within their limits (the shoulder
+/// girdle's slides along frame 1's z and x are motion, not a gap).
+pub fn gap_between(
+    physics: &PhysicsWorld,
+    h1: RigidBodyHandle,
+    h2: RigidBodyHandle,
+    data: &GenericJoint,
+) -> f64 {
+    let (b1, b2) = (&physics.bodies[h1], &physics.bodies[h2]);
+    let a1 = b1.position().transform_point(data.local_frame1.translation);
+    let a2 = b2.position().transform_point(data.local_frame2.translation);
+    let mut d = a2 - a1;
+    for (mask, axis, unit) in [
+        (JointAxesMask::LIN_Z, JointAxis::LinZ, Vector::Z),
+        (JointAxesMask::LIN_X, JointAxis::LinX, Vector::X),
+    ] {
+        if data.locked_axes.contains(mask) {
+            continue;
+        }
+        let u = (b1.position().rotation * data.local_frame1.rotation) * unit;
+        let along = d.dot(u);
+        let allowed = match data.limits(axis) {
+            Some(l) => along.clamp(l.min, l.max),
+            None => along,
+        };
+        d -= u * allowed;
+    }
+    d.length()
 }

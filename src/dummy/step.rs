@@ -3,14 +3,36 @@
 //! centre-of-mass frame.
 
 use super::build::{
-    joint_angles_rad, joint_frames, joint_gap, DummyWorld, ANG_AXES, LIMIT_MARGIN_RAD,
-    LIMIT_REACH_STEPS,
+    joint_angles_rad, joint_frames, joint_gap, DummyWorld, JointLimitState, ANG_AXES,
+    LIMIT_MARGIN_RAD, LIMIT_REACH_STEPS,
 };
 use super::passive::PassiveMoment;
 use crate::core::trace::{BodyInfo, ContactPoint, Event};
 use crate::core::world::GROUND;
 use rapier3d_f64::math::{Pose, Vector};
 use rapier3d_f64::prelude::*;
+
+impl JointLimitState {
+    /// The limit rows this joint's free axes need this step (bit i: axis i), at angles `a` (the reading its
+    /// limit rows act on, rad), the relative angular velocity `w` of its two segments (rad/s) and the step
+    /// `dt` (s): an axis within [`LIMIT_MARGIN_RAD`] + [`LIMIT_REACH_STEPS`] · |w| · dt of a limit or past
+    /// it; and whether an axis stood past its limit without its row (a miss).
+    fn wanted_rows(&self, a: [f64; 3], w: Vector, dt: f64) -> (u8, bool) {
+        let reach = LIMIT_MARGIN_RAD + LIMIT_REACH_STEPS * w.length() * dt;
+        let mut want = 0u8;
+        let mut missed = false;
+        for (i, (ai, lim)) in a.iter().zip(&self.limits_rad).enumerate().take(self.dofs) {
+            if self.enabled & (1 << i) == 0 && !(*ai >= lim[0] && *ai <= lim[1]) {
+                missed = true;
+            }
+            // Written so that a NaN angle keeps the row.
+            if !(*ai > lim[0] + reach && *ai < lim[1] - reach) {
+                want |= 1 << i;
+            }
+        }
+        (want, missed)
+    }
+}
 
 impl DummyWorld {
     /// Call before every `physics.step()`. Gives rapier the limit row of a free axis only while the axis is
@@ -36,19 +58,7 @@ impl DummyWorld {
             };
             let (b1, b2) = (&physics.bodies[j.body1()], &physics.bodies[j.body2()]);
             let a = joint_angles_rad(physics, j);
-            let reach =
-                LIMIT_MARGIN_RAD + LIMIT_REACH_STEPS * (b2.angvel() - b1.angvel()).length() * dt;
-            let mut want = 0u8;
-            let mut missed = false;
-            for (i, (ai, lim)) in a.iter().zip(&st.limits_rad).enumerate().take(st.dofs) {
-                if st.enabled & (1 << i) == 0 && !(*ai >= lim[0] && *ai <= lim[1]) {
-                    missed = true;
-                }
-                // Written so that a NaN angle keeps the row.
-                if !(*ai > lim[0] + reach && *ai < lim[1] - reach) {
-                    want |= 1 << i;
-                }
-            }
+            let (want, missed) = st.wanted_rows(a, b2.angvel() - b1.angvel(), dt);
             self.limit_misses += missed as u64;
             if want == st.enabled {
                 continue;
@@ -60,6 +70,36 @@ impl DummyWorld {
                     j.data.set_limits(*axis, st.limits_rad[i]);
                 } else {
                     j.data.limit_axes.remove((*axis).into());
+                }
+            }
+            st.enabled = want;
+        }
+    }
+
+    /// [`DummyWorld::before_step`]'s near-limit rows for the multibody joints: the same rule on rapier's
+    /// multibody coordinates (the reading its limit rows act on; they too engage only at a substep that
+    /// starts past the limit).
+    fn multibody_before_step(&mut self, physics: &mut PhysicsWorld) {
+        let Some(mbj) = &self.multibody else {
+            return;
+        };
+        let dt = physics.integration_parameters.dt;
+        for (k, st) in self.limits.iter_mut().enumerate() {
+            let r = mbj.joints[k];
+            let a = mbj.coords_rad(physics, k);
+            let w = physics.bodies[r.child].angvel() - physics.bodies[r.parent].angvel();
+            let (want, missed) = st.wanted_rows(a, w, dt);
+            self.limit_misses += missed as u64;
+            if want == st.enabled {
+                continue;
+            }
+            let (mb, id) = physics.multibody_joints.get_mut(r.handle).expect("joint");
+            let data = &mut mb.link_mut(id).expect("link").joint.data;
+            for (i, axis) in ANG_AXES.iter().enumerate().take(st.dofs) {
+                if want & (1 << i) != 0 {
+                    data.set_limits(*axis, st.limits_rad[i]);
+                } else {
+                    data.limit_axes.remove((*axis).into());
                 }
             }
             st.enabled = want;

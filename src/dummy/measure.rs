@@ -1,7 +1,8 @@
 //! Per-run measurements the articulated model needs beyond the whole-body ones of `measure.rs`:
 //! solver health (any run) and the head and pelvis trajectories (dummy runs).
 //!
-//! Solver health: the largest distance between the two anchors of any impulse joint, and the largest
+//! Solver health: the largest distance between the two anchors of any impulse joint (or of the probe's
+//! multibody joints, `multibody.rs`), and the largest
 //! penetration depth (−separation of a solver contact point, from the narrow phase at the start of each step)
 //! of a pedestrian body into the ground, into any other body ("vehicle": neither ground nor pedestrian), and
 //! into another pedestrian body (self). `health_flag` is 1 when any of them exceeds

@@ -1,8 +1,8 @@
 //! Probe only (issue 27: `examples/multibody_probe.rs`, docs/performance.md): the dummy's 13 joints as one
 //! rapier reduced-coordinate multibody ([`super::compile::JointSolver::Multibody`]) instead of impulse
 //! joints. The pelvis is the root, free-floating (6 generalized coordinates); every other segment is a link
-//! whose joint has only its free axes as coordinates, so the locked axes cost no constraint rows and the
-//! joints cannot open (no joint gap). Owns the multibody's insertion (the same joint frames, limits and
+//! whose joint has only its free axes as coordinates, so the locked axes cost no constraint rows and no
+//! anchor can leave its joint except along the shoulder girdle's slide, past its limits. Owns the multibody's insertion (the same joint frames, limits and
 //! springs as the impulse joints, the same initial pose and velocity) and the reading of its joints (its
 //! near-limit rows are `step.rs`'s).
 //!
@@ -167,8 +167,8 @@ impl MultibodyJoints {
         super::pose::limit_angles(f1.inverse() * f2)
     }
 
-    /// The largest distance between the two anchors of any of the joints, m (0 up to rounding: the
-    /// coordinates cannot open a joint).
+    /// The largest distance between the two anchors of any of the joints, m, beyond their free linear
+    /// travel ([`gap_between`]): nonzero only where the shoulder girdle's slide passes its limits.
     pub fn max_gap_m(&self, physics: &PhysicsWorld) -> f64 {
         self.joints
             .iter()

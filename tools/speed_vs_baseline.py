@@ -169,7 +169,9 @@ def main():
                     last[v] = r
             m = {v: med(per[v]) for v in vs}
             # callgrind for the vehicle workloads (E7's 54 s simulated would take minutes under it).
-            ir = {v: callgrind_ir(bins[v], fs[v], tmp) for v in vs} if cg and "fixed" in fs else {}
+            # SPEED_CALLGRIND_FIXED=0 leaves the `fixed` variant out (a third of the callgrind time).
+            cg_vs = [v for v in vs if v != "fixed" or os.environ.get("SPEED_CALLGRIND_FIXED", "1") == "1"]
+            ir = {v: callgrind_ir(bins[v], fs[v], tmp) for v in cg_vs} if cg and "fixed" in fs else {}
             if name.startswith("E9"):
                 for v in vs:
                     tot[v][0] += m[v] * last[v]["sim_s"]
@@ -183,9 +185,9 @@ def main():
                    f"{'**%.2f**' % (m['fixed'] / m['base']) if 'fixed' in m else '-'} |")
             if cg and ir:
                 # Per simulated second (a variant may come to rest at another time).
-                ips = {v: ir[v] / last[v]["sim_s"] for v in vs}
+                ips = {v: ir[v] / last[v]["sim_s"] for v in ir}
                 row += (f" {ips['base'] / 1e9:.3f} | **{ips['new'] / ips['base']:.3f}** | "
-                        f"**{ips['fixed'] / ips['base']:.3f}** |")
+                        f"{'**%.3f**' % (ips['fixed'] / ips['base']) if 'fixed' in ips else '-'} |")
             elif cg:
                 row += " - | - | - |"
             print(row + f" {th('base')} / {th('new')} / {th('fixed')} |", flush=True)
@@ -195,9 +197,9 @@ def main():
             row = (f"| the 8 E9 members together | {sims} | {c['base']:.3f} | "
                    f"{c['new']:.3f} | {c['fixed']:.3f} | **{c['new'] / c['base']:.2f}** | **{c['fixed'] / c['base']:.2f}** |")
             if cg:
-                ips = {v: tot_ir[v] / tot[v][1] for v in VARIANTS}
+                ips = {v: tot_ir[v] / tot[v][1] for v in VARIANTS if tot_ir[v] > 0}
                 row += (f" {ips['base'] / 1e9:.3f} | **{ips['new'] / ips['base']:.3f}** | "
-                        f"**{ips['fixed'] / ips['base']:.3f}** |")
+                        f"{'**%.3f**' % (ips['fixed'] / ips['base']) if 'fixed' in ips else '-'} |")
             print(row + " |", flush=True)
 
         if samples > 0:

@@ -3,7 +3,12 @@
 //! closed forms pedimpact's tests compare them with (`pedimpact::report::closed_form`), and pedimpact's own
 //! result and CPU time for each run. Plain f64 numbers: each engine casts them to its own precision.
 
-use serde::{Deserialize, Serialize};
+use serde::{Deserialize, Deserializer, Serialize};
+
+/// Reads a number that JSON wrote as `null` because it was NaN (a metric the run did not report).
+pub fn nan<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
+}
 
 /// Everything the probe runs.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -177,10 +182,16 @@ pub struct ClosedForm {
 pub struct Reference {
     pub status: String,
     pub steps: u64,
+    #[serde(deserialize_with = "nan")]
     pub total_travel_m: f64,
+    #[serde(deserialize_with = "nan")]
     pub airborne_time_s: f64,
+    #[serde(deserialize_with = "nan")]
     pub airborne_distance_m: f64,
+    #[serde(deserialize_with = "nan")]
     pub max_penetration_ground_m: f64,
+    #[serde(deserialize_with = "nan")]
     pub max_joint_limit_excess_rad: f64,
+    #[serde(deserialize_with = "nan")]
     pub max_joint_gap_m: f64,
 }

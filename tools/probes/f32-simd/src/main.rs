@@ -253,6 +253,19 @@ fn reference(x: &Experiment) -> Vec<Outcome> {
         .collect()
 }
 
+/// Every metric pedimpact reports for the run (the puck has no joints) equal, and the same step count.
+fn same_as_pedimpact(p: &Outcome, o: &Outcome) -> bool {
+    let eq = |a: f64, b: f64| a.is_nan() || a == b;
+    p.status == o.status
+        && p.steps == o.steps
+        && eq(p.total_travel_m, o.total_travel_m)
+        && eq(p.airborne_time_s, o.airborne_time_s)
+        && eq(p.airborne_distance_m, o.airborne_distance_m)
+        && eq(p.max_penetration_ground_m, o.max_penetration_ground_m)
+        && eq(p.max_joint_limit_excess_rad, o.max_joint_limit_excess_rad)
+        && eq(p.max_joint_gap_m, o.max_joint_gap_m)
+}
+
 // Long because: one table after another, each from the same records.
 fn summarize(args: &[String]) {
     let [input, records] = args else {
@@ -342,7 +355,7 @@ fn summarize(args: &[String]) {
             let x = experiment(&input, file);
             if let Some(o) = acc(v, file, 0.0) {
                 let d = worst(reference(x).iter().zip(o).map(|(a, b)| a.total_travel_m - b.total_travel_m));
-                let same = reference(x).iter().zip(o).filter(|(a, b)| a.same_physics(b)).count();
+                let same = reference(x).iter().zip(o).filter(|(a, b)| same_as_pedimpact(a, b)).count();
                 println!("\nReplica check, {v}, {name}: max |total travel − pedimpact's| = {d:.3e} m; {same} of {} runs identical in every metric", x.runs.len());
             }
         }

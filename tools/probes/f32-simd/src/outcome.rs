@@ -9,20 +9,29 @@ pub struct Outcome {
     /// `rest`, `duration_limit` or `non-finite`.
     pub status: String,
     pub steps: u64,
+    #[serde(deserialize_with = "crate::data::nan")]
     pub simulated_s: f64,
     /// This thread's CPU time for the run (world build included), s.
+    #[serde(deserialize_with = "crate::data::nan")]
     pub cpu_s: f64,
     /// Horizontal centre-of-mass travel from the start to rest, m (NaN without rest).
+    #[serde(deserialize_with = "crate::data::nan")]
     pub total_travel_m: f64,
+    #[serde(deserialize_with = "crate::data::nan")]
     pub airborne_time_s: f64,
+    #[serde(deserialize_with = "crate::data::nan")]
     pub airborne_distance_m: f64,
     /// Deepest pedestrian–ground penetration of any contact point over the run, m.
+    #[serde(deserialize_with = "crate::data::nan")]
     pub max_penetration_ground_m: f64,
     /// Deepest penetration between two pedestrian bodies, m.
+    #[serde(deserialize_with = "crate::data::nan")]
     pub max_penetration_self_m: f64,
     /// Largest joint anchor gap (less the girdle's allowed slide), m.
+    #[serde(deserialize_with = "crate::data::nan")]
     pub max_joint_gap_m: f64,
     /// Largest angle any free joint axis stood beyond its limit at the end of a step, rad.
+    #[serde(deserialize_with = "crate::data::nan")]
     pub max_joint_limit_excess_rad: f64,
     /// Steps that began past a limit whose row was off (pedimpact expects 0).
     pub limit_misses: u64,

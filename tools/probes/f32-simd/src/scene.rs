@@ -456,7 +456,9 @@ pub fn simulate(run: &Run, offset_x_m: f64) -> Outcome {
             })
             .collect()
     };
-    let (masses, total_mass) = (w.masses.clone(), w.total_mass);
+    // pedimpact's measurements divide by the sum of the segment masses (`Measurements::new`), its
+    // `pedestrian_com` frame by the body's mass (`DummyWorld::total_mass_kg`): they may differ by an ulp.
+    let (masses, total_mass): (Vec<f64>, f64) = (w.masses.clone(), w.masses.iter().sum());
     let com_of = |st: &[([f64; 3], [f64; 3])]| {
         let (mut p, mut vel) = ([0.0; 3], [0.0; 3]);
         for (k, (x, u)) in st.iter().enumerate() {

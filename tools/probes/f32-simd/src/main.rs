@@ -8,6 +8,7 @@
 //! x); then REPS timing sweeps of the landings, the engines' order alternating. BUILD labels the build (its
 //! RUSTFLAGS).
 //! `f32-simd-probe summarize INPUT.json OUT.jsonl`: the tables of README.md from every record.
+//! `f32-simd-probe one INPUT.json f64|f32 INDEX`: one landing, for callgrind.
 
 mod data;
 mod f32_engine;
@@ -444,13 +445,34 @@ fn summarize(args: &[String]) {
     }
 }
 
+/// `one INPUT.json ENGINE INDEX`: one landing (the sweep's INDEX-th launch) on the engine named `f64` or
+/// `f32`, for callgrind (`--toggle-collect='*scene::simulate*'` counts the run alone, not the input's parse).
+fn one(args: &[String]) {
+    let [input, engine, index] = args else {
+        panic!("usage: f32-simd-probe one INPUT.json f64|f32 INDEX")
+    };
+    let input: Input =
+        serde_json::from_str(&std::fs::read_to_string(input).expect("read input")).expect("input");
+    let run = &experiment(&input, LANDINGS).runs[index.parse::<usize>().expect("INDEX: a launch")];
+    let e = engines()
+        .into_iter()
+        .find(|e| e.name.starts_with(engine.as_str()))
+        .expect("ENGINE: f64 or f32");
+    let o = (e.simulate)(run, 0.0);
+    println!(
+        "{} {}: {} steps, {:.4} s simulated, throw {:.6} m",
+        e.name, run.run_id, o.steps, o.simulated_s, o.total_travel_m
+    );
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
         Some("run") => run(&args[1..]),
         Some("summarize") => summarize(&args[1..]),
+        Some("one") => one(&args[1..]),
         _ => {
-            eprintln!("usage: f32-simd-probe run INPUT.json OUT.jsonl BUILD REPS all|timing | summarize INPUT.json OUT.jsonl");
+            eprintln!("usage: f32-simd-probe run INPUT.json OUT.jsonl BUILD REPS all|timing | summarize INPUT.json OUT.jsonl | one INPUT.json f64|f32 INDEX");
             std::process::exit(2);
         }
     }

@@ -27,26 +27,28 @@ for mode in all timing; do
 done
 target/release/f32-simd-probe summarize "$OUT/input.json" "$OUT/records.jsonl" | tee "$OUT/summary.md"
 if [ "${CALLGRIND:-0}" = 1 ]; then
-    echo
-    echo "Instructions (callgrind, scene::simulate only) of the 20°, 45° and 70° landings:"
-    echo
-    echo "| variant | launch | simulated (s) | instructions | instructions per simulated s |"
-    echo "|---|---|---|---|---|"
-    for build in release:x86-64 x86-64-v3/release:x86-64-v3; do
-        dir=${build%%:*}
-        label=${build##*:}
-        for engine in f64 f32; do
-            for index in 3 8 13; do
-                cg="$OUT/callgrind.$label.$engine.$index"
-                line=$(nice -n 10 valgrind --tool=callgrind --toggle-collect='*scene::simulate*' \
-                    --callgrind-out-file="$cg" target/$dir/f32-simd-probe one "$OUT/input.json" $engine $index \
-                    2>/dev/null)
-                ir=$(sed -n 's/^summary: //p' "$cg")
-                sim=$(echo "$line" | sed -n 's/.* steps, \([0-9.]*\) s simulated.*/\1/p')
-                name=$(echo "$line" | cut -d' ' -f1-2)
-                echo "$name ($label) | $((5 * (index + 1)))° | $sim | $ir | $(awk -v i="$ir" -v s="$sim" 'BEGIN { printf "%.3f G", i / s / 1e9 }')" |
-                    sed 's/^/| /; s/$/ |/'
+    {
+        echo
+        echo "Instructions (callgrind, scene::simulate only) of the 20°, 45° and 70° landings:"
+        echo
+        echo "| variant | launch | simulated (s) | instructions | instructions per simulated s |"
+        echo "|---|---|---|---|---|"
+        for build in release:x86-64 x86-64-v3/release:x86-64-v3; do
+            dir=${build%%:*}
+            label=${build##*:}
+            for engine in f64 f32; do
+                for index in 3 8 13; do
+                    cg="$OUT/callgrind.$label.$engine.$index"
+                    line=$(nice -n 10 valgrind --tool=callgrind --toggle-collect='*scene::simulate*' \
+                        --callgrind-out-file="$cg" target/$dir/f32-simd-probe one "$OUT/input.json" $engine \
+                        $index 2>/dev/null)
+                    ir=$(sed -n 's/^summary: //p' "$cg")
+                    sim=$(echo "$line" | sed -n 's/.* steps, \([0-9.]*\) s simulated.*/\1/p')
+                    name=$(echo "$line" | cut -d' ' -f1-2)
+                    per=$(awk -v i="$ir" -v s="$sim" 'BEGIN { printf "%.3f G", i / s / 1e9 }')
+                    echo "| $name ($label) | $((5 * (index + 1)))° | $sim | $ir | $per |"
+                done
             done
         done
-    done | tee "$OUT/callgrind.md"
+    } | tee "$OUT/callgrind.md"
 fi

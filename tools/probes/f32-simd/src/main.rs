@@ -24,6 +24,8 @@ use std::io::Write;
 const LANDINGS: &str = "e3-e7-launch-angle-dummy.yaml";
 const SLIDES: &str = "e1-slide-to-stop-puck.yaml";
 const PUCK_LAUNCHES: &str = "e3-e7-launch-angle-puck.yaml";
+const SPEEDS_DUMMY: &str = "e8-launch-speed-dummy.yaml";
+const SPEEDS_PUCK: &str = "e8-launch-speed-puck.yaml";
 /// How far the shifted landings start from the origin, m (an E9 throw ends 10–50 m away; E1's slides
 /// reach 90 m).
 const OFFSETS_M: [f64; 2] = [50.0, 100.0];
@@ -195,6 +197,13 @@ fn param(r: &Run, path: &str) -> f64 {
         .map_or(f64::NAN, |p| p.1)
 }
 
+/// E1 at one friction: the fitted slope of v0² against 2 g Δx against mu, %.
+fn pct_slope(runs: &[Run], o: &[Outcome], mu: f64) -> f64 {
+    let x: Vec<f64> = runs.iter().zip(o).map(|(r, o)| 2.0 * r.settings.gravity_mps2 * o.total_travel_m).collect();
+    let y: Vec<f64> = runs.iter().map(|r| r.closed_form.speed_mps.powi(2)).collect();
+    pct(slope(&x, &y), mu)
+}
+
 /// E1: the worst |fitted slope of v0² against 2 g Δx − mu| over the ten frictions, %.
 fn e1_worst(runs: &[Run], o: &[Outcome]) -> f64 {
     let mut w: f64 = 0.0;
@@ -228,6 +237,17 @@ fn launch_errors(runs: &[Run], o: &[Outcome]) -> [f64; 4] {
         }
     }
     [e3, e4, pct(slope(&x, &y), k6), e7]
+}
+
+/// E8: the worst |Searle's speed from the total travel (eq. 33) − the launch speed|, % (pedimpact's
+/// `closed_form::searle_speed`).
+fn e8_worst(runs: &[Run], o: &[Outcome]) -> f64 {
+    worst(runs.iter().zip(o).map(|(r, o)| {
+        let c = &r.closed_form;
+        let g = r.settings.gravity_mps2;
+        let v = (2.0 * g * c.mu * o.total_travel_m).sqrt() / (c.angle_rad.cos() + c.mu * c.angle_rad.sin());
+        pct(v, c.speed_mps)
+    }))
 }
 
 /// pedimpact's own results as outcomes (CPU not per run).
@@ -305,8 +325,8 @@ fn summarize(args: &[String]) {
     let sim_ref: f64 = land_ref.iter().map(|o| o.simulated_s).sum();
     println!("pedimpact {} (the dump); every number below measured in this session.\n", input.pedimpact_version);
     println!("## E7 dummy landings: 17 launches at 30 mph, 5°…85° (dt 1 ms, 4 substeps, 4 PGS, contacts 300 Hz, ζ 1)\n");
-    println!("| variant | CPU per 10 s simulated (median, min–max, n) | vs f64 x4 (x86-64) | worst ground penetration (mm) | worst joint-limit excess (deg) | worst joint gap (mm) | E3 / E4 / E7 worst (%) | E6 slope (%) | max \\|throw − f64 same build\\| (mm) | timing sweeps = accuracy pass |");
-    println!("|---|---|---|---|---|---|---|---|---|---|");
+    println!("| variant | CPU per 10 s simulated (median, min–max, n) | vs f64 x4 (x86-64) | worst ground penetration (mm) | worst joint-limit excess (deg) | worst joint gap (mm) | E3 / E4 / E7 worst (%) | E6 slope (%) | max \\|throw − f64 same build\\| (mm) | mean throw − f64 same build (mm) | timing sweeps = accuracy pass |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
     let base = variants.first().cloned().expect("records");
     let cpu = |v: &str| -> Vec<f64> {
         records.iter().filter(|r| r.kind == "timing" && r.variant() == v).map(Record::cpu_per_10s).collect()
@@ -316,7 +336,7 @@ fn summarize(args: &[String]) {
         let o = &land_ref;
         let [e3, e4, e6, e7] = launch_errors(&land.runs, o);
         println!(
-            "| pedimpact itself (dump process, x86-64) | {:.3} (median of {}) | {:.2} | {:.3} | {:.3} | {:.3} | {:.3} / {:.3} / {:.3} | {:+.3} | — | — |",
+            "| pedimpact itself (dump process, x86-64) | {:.3} (median of {}) | {:.2} | {:.3} | {:.3} | {:.3} | {:.3} / {:.3} / {:.3} | {:+.3} | — | — | — |",
             10.0 * land.pedimpact_cpu_s / sim_ref,
             land.pedimpact_repeats,
             10.0 * land.pedimpact_cpu_s / sim_ref / base_cpu,
@@ -338,7 +358,7 @@ fn summarize(args: &[String]) {
         let lo = c.iter().cloned().fold(f64::INFINITY, f64::min);
         let hi = c.iter().cloned().fold(0.0, f64::max);
         println!(
-            "| {v} | {:.3} ({lo:.3}–{hi:.3}, {}) | {:.2} | {:.3} | {:.3} | {:.3} | {:.3} / {:.3} / {:.3} | {:+.3} | {:.1} | {} |",
+            "| {v} | {:.3} ({lo:.3}–{hi:.3}, {}) | {:.2} | {:.3} | {:.3} | {:.3} | {:.3} / {:.3} / {:.3} | {:+.3} | {:.1} | {:+.1} | {} |",
             median(c.clone()),
             c.len(),
             median(c.clone()) / base_cpu,
@@ -347,12 +367,19 @@ fn summarize(args: &[String]) {
             1e3 * worst(o.iter().map(|o| o.max_joint_gap_m)),
             e3, e4, e7, e6,
             1e3 * worst(o.iter().zip(o64).map(|(a, b)| a.total_travel_m - b.total_travel_m)),
+            1e3 * o.iter().zip(o64).map(|(a, b)| a.total_travel_m - b.total_travel_m).sum::<f64>() / o.len() as f64,
             if det { "yes" } else { "NO" }
         );
     }
     // The replica check: the probe's f64 engine against pedimpact's own runs.
     for v in variants.iter().filter(|v| v.starts_with("f64")) {
-        for (file, name) in [(LANDINGS, "landings"), (SLIDES, "E1 puck slides"), (PUCK_LAUNCHES, "puck launches")] {
+        for (file, name) in [
+            (LANDINGS, "landings"),
+            (SPEEDS_DUMMY, "E8 dummy launches"),
+            (SLIDES, "E1 puck slides"),
+            (PUCK_LAUNCHES, "puck launches"),
+            (SPEEDS_PUCK, "E8 puck launches"),
+        ] {
             let x = experiment(&input, file);
             if let Some(o) = acc(v, file, 0.0) {
                 let d = worst(reference(x).iter().zip(o).map(|(a, b)| a.total_travel_m - b.total_travel_m));
@@ -434,6 +461,54 @@ fn summarize(args: &[String]) {
         let s64 = acc(&f64_of(v), SLIDES, 0.0).expect("f64 pass");
         row(v, s, Some(s64), l);
     }
+    println!("\n## E1 per friction: the fitted slope's error (%) and the worst slide-distance difference from f64\n");
+    let mut head = "| µ | longest slide, closed form (m) | pedimpact |".to_string();
+    let mut rule = "|---|---|---|".to_string();
+    for v in &variants {
+        head += &format!(" {v} |");
+        rule += "---|";
+        if !v.starts_with("f64") {
+            head += " max \\|Δx − f64\\| (mm) |";
+            rule += "---|";
+        }
+    }
+    println!("{head}\n{rule}");
+    for k in 1..=10 {
+        let mu = k as f64 / 10.0;
+        let pick: Vec<usize> = (0..slides.runs.len())
+            .filter(|&i| (param(&slides.runs[i], "contact.pedestrian_ground.friction") - mu).abs() < 1e-9)
+            .collect();
+        let runs: Vec<Run> = pick.iter().map(|&i| slides.runs[i].clone()).collect();
+        let sel = |o: &[Outcome]| pick.iter().map(|&i| o[i].clone()).collect::<Vec<_>>();
+        let longest = runs.iter().map(|r| r.closed_form.total_travel_m).fold(0.0, f64::max);
+        let mut line = format!("| {mu:.1} | {longest:.1} | {:+.4} |", pct_slope(&runs, &sel(&reference(slides)), mu));
+        for v in &variants {
+            let o = sel(acc(v, SLIDES, 0.0).expect("pass"));
+            line += &format!(" {:+.4} |", pct_slope(&runs, &o, mu));
+            if !v.starts_with("f64") {
+                let o64 = sel(acc(&f64_of(v), SLIDES, 0.0).expect("f64 pass"));
+                line += &format!(" {:.1} |", 1e3 * worst(o.iter().zip(&o64).map(|(a, b)| a.total_travel_m - b.total_travel_m)));
+            }
+        }
+        println!("{line}");
+    }
+
+    println!("\n## E8: launch speed from total travel at 20°, 10–50 mph (pedimpact's tests: dummy < 3 %, puck < 0.5 %)\n");
+    println!("| variant | dummy E8 worst (%) | dummy max \\|throw − f64 same build\\| (mm) | puck E8 worst (%) |");
+    println!("|---|---|---|---|");
+    let (sd, sp) = (experiment(&input, SPEEDS_DUMMY), experiment(&input, SPEEDS_PUCK));
+    println!("| pedimpact itself | {:.3} | — | {:.4} |", e8_worst(&sd.runs, &reference(sd)), e8_worst(&sp.runs, &reference(sp)));
+    for v in &variants {
+        let (Some(d), Some(p)) = (acc(v, SPEEDS_DUMMY, 0.0), acc(v, SPEEDS_PUCK, 0.0)) else { continue };
+        let d64 = acc(&f64_of(v), SPEEDS_DUMMY, 0.0).expect("f64 pass");
+        println!(
+            "| {v} | {:.3} | {:.1} | {:.4} |",
+            e8_worst(&sd.runs, d),
+            1e3 * worst(d.iter().zip(d64).map(|(a, b)| a.total_travel_m - b.total_travel_m)),
+            e8_worst(&sp.runs, p)
+        );
+    }
+
     let longest = slides.runs.iter().map(|r| r.closed_form.total_travel_m).fold(0.0, f64::max);
     println!("\nLongest E1 slide (closed form): {longest:.1} m.");
     for x in [1.0f32, 10.0, 50.0, 90.0, 100.0] {

@@ -19,10 +19,12 @@ use pedimpact::trace::RunStatus;
 use std::path::PathBuf;
 
 /// The scenarios the probe runs, under `scenarios/paper/`.
-const FILES: [&str; 3] = [
+const FILES: [&str; 5] = [
     "e3-e7-launch-angle-dummy.yaml",
+    "e8-launch-speed-dummy.yaml",
     "e1-slide-to-stop-puck.yaml",
     "e3-e7-launch-angle-puck.yaml",
+    "e8-launch-speed-puck.yaml",
 ];
 
 fn thread_cpu_s() -> f64 {

@@ -64,6 +64,11 @@ fn body_of(m: &pedimpact::Model) -> Body {
             center_world_m: p.center_world_m,
         }),
         PedestrianModel::Dummy(d) => {
+            assert_eq!(
+                d.joint_solver,
+                pedimpact::dummy::compile::JointSolver::Impulse,
+                "the probe builds the shipped impulse joints"
+            );
             assert!(
                 d.joints.iter().all(|j| j.passive.iter().all(Option::is_none)),
                 "the probe models the default spring joints, not `joint_moments: passive`"

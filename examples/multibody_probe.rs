@@ -27,7 +27,12 @@ use pedimpact::run::{self, NoObserver, RunOutcome};
 use pedimpact::scenario::{self, RunSpec};
 use std::path::PathBuf;
 
-const VARIANTS: [&str; 4] = ["impulse", "mb-springs", "mb-springs-all-limits", "mb-motors"];
+const VARIANTS: [&str; 4] = [
+    "impulse",
+    "mb-springs",
+    "mb-springs-all-limits",
+    "mb-motors",
+];
 
 fn thread_cpu_s() -> f64 {
     let mut t = libc::timespec {
@@ -166,8 +171,20 @@ fn e3_e7(models: &[Model], outcomes: &[RunOutcome]) -> [f64; 5] {
             .find(|p| p.path == "launch.angle")
             .expect("swept angle")
             .value_si;
-        w3 = w3.max(pct(metric(o, "airborne_time_s"), closed_form::airborne_time(v, th, g)).abs());
-        w4 = w4.max(pct(metric(o, "airborne_distance_m"), closed_form::range(v, th, g)).abs());
+        w3 = w3.max(
+            pct(
+                metric(o, "airborne_time_s"),
+                closed_form::airborne_time(v, th, g),
+            )
+            .abs(),
+        );
+        w4 = w4.max(
+            pct(
+                metric(o, "airborne_distance_m"),
+                closed_form::range(v, th, g),
+            )
+            .abs(),
+        );
         let t = metric(o, "total_travel_m");
         w7 = w7.max(pct(t, closed_form::eq48(v, th, mu, g)).abs());
         let z = metric(o, "landing_impulse_dvz_mps");
@@ -180,9 +197,8 @@ fn e3_e7(models: &[Model], outcomes: &[RunOutcome]) -> [f64; 5] {
             travel.push(t);
         }
     }
-    let slope = |x: &[f64], y: &[f64]| {
-        pedimpact::core::stats::fit_line(x, y).map_or(f64::NAN, |f| f.slope)
-    };
+    let slope =
+        |x: &[f64], y: &[f64]| pedimpact::core::stats::fit_line(x, y).map_or(f64::NAN, |f| f.slope);
     let g = models[0].gravity_mps2;
     [
         w3,
@@ -199,7 +215,10 @@ fn print_table(names: &[&str], ms: &[Measured], models: &[Vec<Model>]) {
     let per10 = |m: &Measured| 10.0 * median(&m.cpu_s) / m.sim_s;
     for (k, (n, m)) in names.iter().zip(ms).enumerate() {
         let f = e3_e7(&models[k], &m.outcomes);
-        let e = format!("{:.3} / {:.3} / {:.3} / {:.3} / {:.3}", f[0], f[1], f[2], f[3], f[4]);
+        let e = format!(
+            "{:.3} / {:.3} / {:.3} / {:.3} / {:.3}",
+            f[0], f[1], f[2], f[3], f[4]
+        );
         println!(
             "| {n} | {:.2} | {:.3} (runs: {}) | {:.2} | {:.2} | {:.2} | {:.2}° {} | {:.4} | {} | {e} |",
             m.sim_s,
@@ -227,14 +246,18 @@ fn print_table(names: &[&str], ms: &[Measured], models: &[Vec<Model>]) {
             .collect();
         let worst = d.iter().map(|x| x.abs()).fold(0.0, f64::max);
         let list: Vec<String> = d.iter().map(|x| format!("{x:+.2}")).collect();
-        println!("{n}: travel vs impulse, % per launch: {} (worst |Δ| {worst:.2} %)", list.join(" "));
+        println!(
+            "{n}: travel vs impulse, % per launch: {} (worst |Δ| {worst:.2} %)",
+            list.join(" ")
+        );
     }
 }
 
 /// `readings`: the multibody's joint coordinates against the rotation reading, every step of the 17
 /// launches (mb-springs).
 fn readings(runs: &[RunSpec]) {
-    let (mut worst_diff, mut worst_coord_excess) = ((0.0f64, String::new()), (0.0f64, String::new()));
+    let (mut worst_diff, mut worst_coord_excess) =
+        ((0.0f64, String::new()), (0.0f64, String::new()));
     let mut worst_gap = (0.0f64, String::new());
     for m in compile(runs, "mb-springs") {
         let mut s = pedimpact::run_state::build(&m);
@@ -293,7 +316,10 @@ fn main() {
             let n = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(e7.len());
             let mut m = Measured::default();
             run_all(&compile(&e7[..n], v), &mut m);
-            println!("{v}: {:.3} s CPU for {:.2} s simulated", m.cpu_s[0], m.sim_s);
+            println!(
+                "{v}: {:.3} s CPU for {:.2} s simulated",
+                m.cpu_s[0], m.sim_s
+            );
         }
         Some("readings") => readings(&e7),
         _ => {

@@ -62,7 +62,10 @@ pub fn insert(
         "multibody joints: rapier has no multibody joint with 2 free angular axes (the knees' lateral bending)"
     );
     assert!(
-        model.joints.iter().all(|j| j.passive.iter().all(Option::is_none)),
+        model
+            .joints
+            .iter()
+            .all(|j| j.passive.iter().all(Option::is_none)),
         "multibody joints: the passive joint moments are not supported by the probe"
     );
     // The initial coordinate of each free axis: the relative rotation's rotation vector on frame 1's axes

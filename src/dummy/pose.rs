@@ -13,7 +13,9 @@ use super::anthropometry::{Body, ZeroShape};
 use super::joints::JOINTS;
 use super::spec::BasePose;
 use rapier3d_f64::math::{Rotation, Vector};
-use rapier3d_f64::prelude::{GenericJoint, JointAxesMask, JointAxis, PhysicsWorld, RigidBodyHandle};
+use rapier3d_f64::prelude::{
+    GenericJoint, JointAxesMask, JointAxis, PhysicsWorld, RigidBodyHandle,
+};
 
 /// World pose of one segment's centre-of-mass frame.
 #[derive(Clone, Copy, Debug, PartialEq)]

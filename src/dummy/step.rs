@@ -207,7 +207,10 @@ impl DummyWorld {
 
     /// The largest distance between the two anchors of any of the dummy's joints, m.
     pub fn max_joint_gap_m(&self, physics: &PhysicsWorld) -> f64 {
-        let multibody = self.multibody.as_ref().map_or(0.0, |m| m.max_gap_m(physics));
+        let multibody = self
+            .multibody
+            .as_ref()
+            .map_or(0.0, |m| m.max_gap_m(physics));
         self.joints
             .iter()
             .filter_map(|h| physics.impulse_joints.get(*h))

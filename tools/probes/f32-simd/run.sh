@@ -16,7 +16,8 @@ CARGO_TARGET_DIR=${DUMP_TARGET:-../../../target} nice -n 10 cargo run --release 
 # 2. The probe at the default target (x86-64: SSE2, 128-bit) and twice at x86-64-v3 (AVX2, FMA: 256-bit):
 #    rapier3d (f32) there with its 8-lane `simd8` feature, and without it (4 lanes) to tell the lanes from
 #    the flags.
-nice -n 10 cargo build --release --locked
+# The default x86-64 target: the empty RUSTFLAGS overrides the repository's .cargo/config.toml (x86-64-v3).
+RUSTFLAGS= nice -n 10 cargo build --release --locked
 RUSTFLAGS="-C target-cpu=x86-64-v3" CARGO_TARGET_DIR=target/x86-64-v3 nice -n 10 cargo build --release \
     --locked --features simd8
 RUSTFLAGS="-C target-cpu=x86-64-v3" CARGO_TARGET_DIR=target/x86-64-v3-x4 nice -n 10 cargo build --release \

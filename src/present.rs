@@ -287,8 +287,9 @@ pub fn metric_applies(name: &str, has_vehicle: bool) -> bool {
 /// The solver settings a run resolved to, for `check` (all but the prediction distance, which
 /// [`prediction_distance`] shows, as it can vary with a run's speed): `dt 1 ms, substeps 4, PGS
 /// iterations 8, stabilization iterations 1, contacts 4000 Hz at damping ratio 1, coulomb friction,
-/// contact recycling off, duration 20 s`.
-pub fn integrator_settings(i: &crate::model::IntegratorModel) -> String {
+/// contact recycling off, duration 20 s`; with a vehicle also `, solver phases adaptive` (or `fixed`:
+/// `src/run/phases.rs`; the phases do nothing without one).
+pub fn integrator_settings(i: &crate::model::IntegratorModel, has_vehicle: bool) -> String {
     let contacts = match i.contact_softness {
         Some(c) => format!(
             "contacts {} Hz at damping ratio {}",
@@ -310,7 +311,11 @@ pub fn integrator_settings(i: &crate::model::IntegratorModel) -> String {
         },
         if i.contact_recycling { "on" } else { "off" },
         number(i.duration_s)
-    )
+    ) + match (has_vehicle, i.phases) {
+        (false, _) => "",
+        (true, crate::scenario::Phases::Adaptive) => ", solver phases adaptive",
+        (true, crate::scenario::Phases::Fixed) => ", solver phases fixed",
+    }
 }
 
 /// The prediction distance over a file's runs (least and most, m; None: rapier's 20 mm), for `check`:

@@ -266,6 +266,7 @@ fn check_shows_the_solver_settings_each_file_resolves_to() {
         "contacts 4000 Hz at damping ratio 1",
         "prediction 40 mm",
         "duration 5 s",
+        "solver phases adaptive",
         "vehicle defaults, those of the E9 validation: pgs_iterations, contact_frequency, contact_damping_ratio, prediction_distance",
     ] {
         assert!(line.contains(want), "{want}: {line}");
@@ -277,6 +278,13 @@ fn check_shows_the_solver_settings_each_file_resolves_to() {
         line.contains("PGS iterations 8") && !line.contains("vehicle defaults"),
         "{line}"
     );
+    // Without a vehicle the solver phases do nothing, and the line does not name them.
+    let (_, text) = out(&[
+        "check",
+        &shipped("scenarios/paper/e8-launch-speed-puck.yaml"),
+    ]);
+    let line = text.lines().find(|l| l.contains("\tintegrator: ")).unwrap();
+    assert!(!line.contains("solver phases"), "{line}");
 }
 
 /// A puck run's storyboard states the ground's friction and no vehicle's (issue 25: "vehicle mu 0.5"

@@ -158,7 +158,7 @@ pub(super) struct FileSolver {
 
 impl FileSolver {
     fn add(&mut self, m: &crate::model::Model) {
-        let s = crate::present::integrator_settings(&m.integrator);
+        let s = crate::present::integrator_settings(&m.integrator, m.vehicle.is_some());
         if !self.settings.contains(&s) && self.settings.len() < 4 {
             self.settings.push(s);
         }

@@ -19,6 +19,8 @@
 //! machine is shared, so absolute CPU figures carry its load (cache contention); the ratios, measured side
 //! by side, much less. Instruction counts (callgrind, load-independent) are in docs/performance.md.
 
+use pedimpact::core::clock::thread_cpu_s;
+use pedimpact::dummy::measure::worst_joint_limit_excess;
 use pedimpact::estimate::{self, EstimateOptions};
 use pedimpact::model::{self, Model};
 use pedimpact::run::{self, NoObserver};
@@ -31,16 +33,6 @@ fn reps() -> usize {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(3)
-}
-
-fn thread_cpu_s() -> f64 {
-    let mut t = libc::timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
-    // SAFETY: clock_gettime writes one timespec through a valid pointer.
-    unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) };
-    t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9
 }
 
 /// CPU time of this process (all threads), s (Linux /proc; 10 ms ticks).
@@ -107,16 +99,10 @@ fn run_all(models: &[Model]) -> Measured {
         m.pen_vehicle_m = m.pen_vehicle_m.max(g("max_penetration_vehicle_m"));
         m.pen_self_m = m.pen_self_m.max(g("max_penetration_self_m"));
         m.free_steps += g("solver_free_steps");
-        for mm in &o.metrics {
-            if let Some(j) = mm
-                .name
-                .strip_prefix("joint_limit_excess_")
-                .and_then(|s| s.strip_suffix("_rad"))
-            {
-                if mm.value > m.excess_rad {
-                    m.excess_rad = mm.value;
-                    m.excess_joint = j.to_string();
-                }
+        if let Some((j, v)) = worst_joint_limit_excess(&o.metrics) {
+            if v > m.excess_rad {
+                m.excess_rad = v;
+                m.excess_joint = j.to_string();
             }
         }
         m.throw_m.push(

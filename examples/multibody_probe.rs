@@ -20,9 +20,12 @@
 //! multibody's own joint coordinates (what its limit rows act on) with the rotation reading, and the joint
 //! gaps, every step.
 
+use pedimpact::core::clock::thread_cpu_s;
+use pedimpact::dummy::measure::worst_joint_limit_excess;
 use pedimpact::dummy::JointSolver;
 use pedimpact::model::{self, Model, PedestrianModel};
 use pedimpact::report::closed_form;
+use pedimpact::report::ensemble::percentile;
 use pedimpact::run::{self, NoObserver, RunOutcome};
 use pedimpact::scenario::{self, RunSpec};
 use std::path::PathBuf;
@@ -33,16 +36,6 @@ const VARIANTS: [&str; 4] = [
     "mb-springs-all-limits",
     "mb-motors",
 ];
-
-fn thread_cpu_s() -> f64 {
-    let mut t = libc::timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
-    // SAFETY: clock_gettime writes one timespec through a valid pointer.
-    unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) };
-    t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9
-}
 
 fn load(file: &str) -> Vec<RunSpec> {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
@@ -119,26 +112,14 @@ fn run_all(models: &[Model], m: &mut Measured) {
         m.pen_self_m = m.pen_self_m.max(metric(o, "max_penetration_self_m"));
         m.gap_m = m.gap_m.max(metric(o, "max_joint_gap_m"));
         m.not_at_rest += (o.status != pedimpact::core::trace::RunStatus::Rest) as usize;
-        for mm in &o.metrics {
-            if let Some(j) = mm
-                .name
-                .strip_prefix("joint_limit_excess_")
-                .and_then(|s| s.strip_suffix("_rad"))
-            {
-                if mm.value > m.excess_rad {
-                    m.excess_rad = mm.value;
-                    m.excess_joint = j.to_string();
-                }
+        if let Some((j, v)) = worst_joint_limit_excess(&o.metrics) {
+            if v > m.excess_rad {
+                m.excess_rad = v;
+                m.excess_joint = j.to_string();
             }
         }
     }
     m.outcomes = outcomes;
-}
-
-fn median(v: &[f64]) -> f64 {
-    let mut v = v.to_vec();
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
 }
 
 /// The variants' measurements, alternating over `reps` repetitions (which goes first rotates).
@@ -212,7 +193,7 @@ fn e3_e7(models: &[Model], outcomes: &[RunOutcome]) -> [f64; 5] {
 fn print_table(names: &[&str], ms: &[Measured], models: &[Vec<Model>]) {
     println!("| variant | simulated s | CPU s per 10 s simulated (median) | vs impulse | ground penetration, mm | self, mm | joint-limit excess | joint gap, mm | not at rest | E3 / E4 / E5 / E6 / E7, % |");
     println!("|---|---|---|---|---|---|---|---|---|---|");
-    let per10 = |m: &Measured| 10.0 * median(&m.cpu_s) / m.sim_s;
+    let per10 = |m: &Measured| 10.0 * percentile(&m.cpu_s, 50.0) / m.sim_s;
     for (k, (n, m)) in names.iter().zip(ms).enumerate() {
         let f = e3_e7(&models[k], &m.outcomes);
         let e = format!(

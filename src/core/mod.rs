@@ -6,6 +6,7 @@
 //! `core` is the first layer: every module may import it, and it imports none of them (the order of the
 //! others is in `docs/layers.md`, checked by `tests/layers.rs`).
 
+pub mod clock;
 pub mod field;
 pub mod kind;
 pub mod metrics;

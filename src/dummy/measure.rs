@@ -148,6 +148,24 @@ impl SolverHealth {
     }
 }
 
+/// The joint that stood furthest beyond a limit and by how much, rad, read back from a run's
+/// `joint_limit_excess_{joint}_rad` metrics (None: no dummy joints).
+pub fn worst_joint_limit_excess(metrics: &[Metric]) -> Option<(&str, f64)> {
+    metrics
+        .iter()
+        .filter_map(|m| {
+            let joint = m
+                .name
+                .strip_prefix("joint_limit_excess_")?
+                .strip_suffix("_rad")?;
+            Some((joint, m.value))
+        })
+        .fold(None, |w: Option<(&str, f64)>, (j, v)| match w {
+            Some((_, wv)) if wv >= v => w,
+            _ => Some((j, v)),
+        })
+}
+
 /// One tracked body: its highest point, top speed, first ground contact and last position.
 #[derive(Clone, Debug)]
 struct Track {

@@ -12,7 +12,9 @@ use data::*;
 use pedimpact::dummy::anthropometry::ZeroShape;
 use pedimpact::dummy::joints::{JointKind, Side, JOINTS};
 use pedimpact::model::PedestrianModel;
+use pedimpact::core::clock::thread_cpu_s;
 use pedimpact::report::closed_form;
+use pedimpact::report::ensemble::percentile;
 use pedimpact::run_state::SolverSettings;
 use pedimpact::scenario::FrictionModel;
 use pedimpact::trace::RunStatus;
@@ -26,26 +28,6 @@ const FILES: [&str; 5] = [
     "e3-e7-launch-angle-puck.yaml",
     "e8-launch-speed-puck.yaml",
 ];
-
-fn thread_cpu_s() -> f64 {
-    let mut t = libc::timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
-    // SAFETY: a valid out-pointer to a timespec.
-    unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) };
-    t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9
-}
-
-fn median(mut x: Vec<f64>) -> f64 {
-    x.sort_by(f64::total_cmp);
-    let n = x.len();
-    if n % 2 == 1 {
-        x[n / 2]
-    } else {
-        0.5 * (x[n / 2 - 1] + x[n / 2])
-    }
-}
 
 fn param(m: &pedimpact::Model, path: &str) -> Option<f64> {
     m.parameters
@@ -251,11 +233,11 @@ fn main() {
                 }
             })
             .collect();
-        eprintln!("{file}: pedimpact {:.3} s CPU per sweep (median of {repeats})", median(cpu.clone()));
+        eprintln!("{file}: pedimpact {:.3} s CPU per sweep (median of {repeats})", percentile(&cpu, 50.0));
         experiments.push(Experiment {
             file: file.to_string(),
             runs,
-            pedimpact_cpu_s: median(cpu),
+            pedimpact_cpu_s: percentile(&cpu, 50.0),
             pedimpact_repeats: repeats,
         });
     }

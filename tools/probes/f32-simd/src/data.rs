@@ -121,8 +121,15 @@ pub struct Segment {
 /// A segment's collider, zero-pose frame, m.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub enum Shape {
-    Capsule { a: [f64; 3], b: [f64; 3], radius: f64 },
-    Ball { center: [f64; 3], radius: f64 },
+    Capsule {
+        a: [f64; 3],
+        b: [f64; 3],
+        radius: f64,
+    },
+    Ball {
+        center: [f64; 3],
+        radius: f64,
+    },
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]

@@ -117,7 +117,11 @@ fn run(args: &[String]) {
         x.runs.iter().map(|r| (e.simulate)(r, offset)).collect()
     };
     for x in input.experiments.iter().filter(|_| accuracy) {
-        let offsets: &[f64] = if x.file == LANDINGS { &[0.0, OFFSETS_M[0], OFFSETS_M[1]] } else { &[0.0] };
+        let offsets: &[f64] = if x.file == LANDINGS {
+            &[0.0, OFFSETS_M[0], OFFSETS_M[1]]
+        } else {
+            &[0.0]
+        };
         for &offset in offsets {
             for e in &engines {
                 let outcomes = pass(e, x, offset);
@@ -151,7 +155,11 @@ fn run(args: &[String]) {
                 rep,
                 outcomes: pass(e, landings, 0.0),
             };
-            eprintln!("{build} {} rep {rep}: {:.3} s CPU per 10 s", e.name, r.cpu_per_10s());
+            eprintln!(
+                "{build} {} rep {rep}: {:.3} s CPU per 10 s",
+                e.name,
+                r.cpu_per_10s()
+            );
             write(&r);
         }
     }
@@ -199,8 +207,15 @@ fn param(r: &Run, path: &str) -> f64 {
 
 /// E1 at one friction: the fitted slope of v0² against 2 g Δx against mu, %.
 fn pct_slope(runs: &[Run], o: &[Outcome], mu: f64) -> f64 {
-    let x: Vec<f64> = runs.iter().zip(o).map(|(r, o)| 2.0 * r.settings.gravity_mps2 * o.total_travel_m).collect();
-    let y: Vec<f64> = runs.iter().map(|r| r.closed_form.speed_mps.powi(2)).collect();
+    let x: Vec<f64> = runs
+        .iter()
+        .zip(o)
+        .map(|(r, o)| 2.0 * r.settings.gravity_mps2 * o.total_travel_m)
+        .collect();
+    let y: Vec<f64> = runs
+        .iter()
+        .map(|r| r.closed_form.speed_mps.powi(2))
+        .collect();
     pct(slope(&x, &y), mu)
 }
 
@@ -223,9 +238,21 @@ fn e1_worst(runs: &[Run], o: &[Outcome]) -> f64 {
 
 /// E3, E4, E6 (slope %), E7 worst |%| of a launch sweep.
 fn launch_errors(runs: &[Run], o: &[Outcome]) -> [f64; 4] {
-    let e3 = worst(runs.iter().zip(o).map(|(r, o)| pct(o.airborne_time_s, r.closed_form.airborne_time_s)));
-    let e4 = worst(runs.iter().zip(o).map(|(r, o)| pct(o.airborne_distance_m, r.closed_form.airborne_distance_m)));
-    let e7 = worst(runs.iter().zip(o).map(|(r, o)| pct(o.total_travel_m, r.closed_form.total_travel_m)));
+    let e3 = worst(
+        runs.iter()
+            .zip(o)
+            .map(|(r, o)| pct(o.airborne_time_s, r.closed_form.airborne_time_s)),
+    );
+    let e4 = worst(
+        runs.iter()
+            .zip(o)
+            .map(|(r, o)| pct(o.airborne_distance_m, r.closed_form.airborne_distance_m)),
+    );
+    let e7 = worst(
+        runs.iter()
+            .zip(o)
+            .map(|(r, o)| pct(o.total_travel_m, r.closed_form.total_travel_m)),
+    );
     let (mut x, mut y) = (vec![], vec![]);
     let mut k6 = f64::NAN;
     for (r, o) in runs.iter().zip(o) {
@@ -245,7 +272,8 @@ fn e8_worst(runs: &[Run], o: &[Outcome]) -> f64 {
     worst(runs.iter().zip(o).map(|(r, o)| {
         let c = &r.closed_form;
         let g = r.settings.gravity_mps2;
-        let v = (2.0 * g * c.mu * o.total_travel_m).sqrt() / (c.angle_rad.cos() + c.mu * c.angle_rad.sin());
+        let v = (2.0 * g * c.mu * o.total_travel_m).sqrt()
+            / (c.angle_rad.cos() + c.mu * c.angle_rad.sin());
         pct(v, c.speed_mps)
     }))
 }
@@ -308,12 +336,21 @@ fn summarize(args: &[String]) {
     let acc = |v: &str, file: &str, offset: f64| -> Option<&Vec<Outcome>> {
         records
             .iter()
-            .find(|r| r.kind == "accuracy" && r.variant() == v && r.experiment == file && r.offset_x_m == offset)
+            .find(|r| {
+                r.kind == "accuracy"
+                    && r.variant() == v
+                    && r.experiment == file
+                    && r.offset_x_m == offset
+            })
             .map(|r| &r.outcomes)
     };
     // The f64 engine of the same build: the other precision's baseline.
     let f64_of = |v: &str| -> String {
-        let build = &records.iter().find(|r| r.variant() == v).expect("variant").build;
+        let build = &records
+            .iter()
+            .find(|r| r.variant() == v)
+            .expect("variant")
+            .build;
         records
             .iter()
             .find(|r| r.build == *build && r.engine.starts_with("f64"))
@@ -323,13 +360,20 @@ fn summarize(args: &[String]) {
     let land = experiment(&input, LANDINGS);
     let land_ref = reference(land);
     let sim_ref: f64 = land_ref.iter().map(|o| o.simulated_s).sum();
-    println!("pedimpact {} (the dump); every number below measured in this session.\n", input.pedimpact_version);
+    println!(
+        "pedimpact {} (the dump); every number below measured in this session.\n",
+        input.pedimpact_version
+    );
     println!("## E7 dummy landings: 17 launches at 30 mph, 5°…85° (dt 1 ms, 4 substeps, 4 PGS, contacts 300 Hz, ζ 1)\n");
     println!("| variant | CPU per 10 s simulated (median, min–max, n) | vs f64 x4 (x86-64) | worst ground penetration (mm) | worst joint-limit excess (deg) | worst joint gap (mm) | E3 / E4 / E7 worst (%) | E6 slope (%) | max \\|throw − f64 same build\\| (mm) | mean throw − f64 same build (mm) | timing sweeps = accuracy pass |");
     println!("|---|---|---|---|---|---|---|---|---|---|---|");
     let base = variants.first().cloned().expect("records");
     let cpu = |v: &str| -> Vec<f64> {
-        records.iter().filter(|r| r.kind == "timing" && r.variant() == v).map(Record::cpu_per_10s).collect()
+        records
+            .iter()
+            .filter(|r| r.kind == "timing" && r.variant() == v)
+            .map(Record::cpu_per_10s)
+            .collect()
     };
     let base_cpu = median(cpu(&base));
     {
@@ -348,7 +392,9 @@ fn summarize(args: &[String]) {
     }
     for v in &variants {
         let c = cpu(v);
-        let Some(o) = acc(v, LANDINGS, 0.0) else { continue };
+        let Some(o) = acc(v, LANDINGS, 0.0) else {
+            continue;
+        };
         let o64 = acc(&f64_of(v), LANDINGS, 0.0).expect("f64 pass");
         let [e3, e4, e6, e7] = launch_errors(&land.runs, o);
         let det = records
@@ -382,8 +428,17 @@ fn summarize(args: &[String]) {
         ] {
             let x = experiment(&input, file);
             if let Some(o) = acc(v, file, 0.0) {
-                let d = worst(reference(x).iter().zip(o).map(|(a, b)| a.total_travel_m - b.total_travel_m));
-                let same = reference(x).iter().zip(o).filter(|(a, b)| same_as_pedimpact(a, b)).count();
+                let d = worst(
+                    reference(x)
+                        .iter()
+                        .zip(o)
+                        .map(|(a, b)| a.total_travel_m - b.total_travel_m),
+                );
+                let same = reference(x)
+                    .iter()
+                    .zip(o)
+                    .filter(|(a, b)| same_as_pedimpact(a, b))
+                    .count();
                 println!("\nReplica check, {v}, {name}: max |total travel − pedimpact's| = {d:.3e} m; {same} of {} runs identical in every metric", x.runs.len());
             }
         }
@@ -396,7 +451,10 @@ fn summarize(args: &[String]) {
         head += &format!(" {v} |");
         rule += "---|";
         if !v.starts_with("f64") {
-            head += &format!(" {} − f64 (mm) |", v.split(' ').take(2).collect::<Vec<_>>().join(" "));
+            head += &format!(
+                " {} − f64 (mm) |",
+                v.split(' ').take(2).collect::<Vec<_>>().join(" ")
+            );
             rule += "---|";
         }
     }
@@ -413,7 +471,10 @@ fn summarize(args: &[String]) {
             line += &format!(" {:.3} |", o[k].total_travel_m);
             if !v.starts_with("f64") {
                 let o64 = acc(&f64_of(v), LANDINGS, 0.0).expect("f64 pass");
-                line += &format!(" {:+.1} |", 1e3 * (o[k].total_travel_m - o64[k].total_travel_m));
+                line += &format!(
+                    " {:+.1} |",
+                    1e3 * (o[k].total_travel_m - o64[k].total_travel_m)
+                );
             }
         }
         println!("{line}");
@@ -428,7 +489,11 @@ fn summarize(args: &[String]) {
             if let Some(o) = acc(v, LANDINGS, off) {
                 println!(
                     "| {v} | {off:.0} | {:.2} | {:.3} | {:.3} | {:.3} |",
-                    1e3 * worst(o.iter().zip(o0).map(|(a, b)| a.total_travel_m - b.total_travel_m)),
+                    1e3 * worst(
+                        o.iter()
+                            .zip(o0)
+                            .map(|(a, b)| a.total_travel_m - b.total_travel_m)
+                    ),
                     1e3 * worst(o.iter().map(|o| o.max_penetration_ground_m)),
                     worst(o.iter().map(|o| o.max_joint_limit_excess_rad)).to_degrees(),
                     1e3 * worst(o.iter().map(|o| o.max_joint_gap_m)),
@@ -449,15 +514,33 @@ fn summarize(args: &[String]) {
             e1_worst(&slides.runs, s),
             s64.map_or("—".into(), |b| format!(
                 "{:.2}",
-                1e3 * worst(s.iter().zip(b).map(|(a, b)| a.total_travel_m - b.total_travel_m))
+                1e3 * worst(
+                    s.iter()
+                        .zip(b)
+                        .map(|(a, b)| a.total_travel_m - b.total_travel_m)
+                )
             )),
-            1e3 * worst(s.iter().zip(&slides.runs).map(|(a, r)| a.total_travel_m - r.closed_form.total_travel_m)),
-            e3, e4, e6, e7
+            1e3 * worst(
+                s.iter()
+                    .zip(&slides.runs)
+                    .map(|(a, r)| a.total_travel_m - r.closed_form.total_travel_m)
+            ),
+            e3,
+            e4,
+            e6,
+            e7
         );
     };
-    row("pedimpact itself", &reference(slides), None, &reference(launches));
+    row(
+        "pedimpact itself",
+        &reference(slides),
+        None,
+        &reference(launches),
+    );
     for v in &variants {
-        let (Some(s), Some(l)) = (acc(v, SLIDES, 0.0), acc(v, PUCK_LAUNCHES, 0.0)) else { continue };
+        let (Some(s), Some(l)) = (acc(v, SLIDES, 0.0), acc(v, PUCK_LAUNCHES, 0.0)) else {
+            continue;
+        };
         let s64 = acc(&f64_of(v), SLIDES, 0.0).expect("f64 pass");
         row(v, s, Some(s64), l);
     }
@@ -476,18 +559,33 @@ fn summarize(args: &[String]) {
     for k in 1..=10 {
         let mu = k as f64 / 10.0;
         let pick: Vec<usize> = (0..slides.runs.len())
-            .filter(|&i| (param(&slides.runs[i], "contact.pedestrian_ground.friction") - mu).abs() < 1e-9)
+            .filter(|&i| {
+                (param(&slides.runs[i], "contact.pedestrian_ground.friction") - mu).abs() < 1e-9
+            })
             .collect();
         let runs: Vec<Run> = pick.iter().map(|&i| slides.runs[i].clone()).collect();
         let sel = |o: &[Outcome]| pick.iter().map(|&i| o[i].clone()).collect::<Vec<_>>();
-        let longest = runs.iter().map(|r| r.closed_form.total_travel_m).fold(0.0, f64::max);
-        let mut line = format!("| {mu:.1} | {longest:.1} | {:+.4} |", pct_slope(&runs, &sel(&reference(slides)), mu));
+        let longest = runs
+            .iter()
+            .map(|r| r.closed_form.total_travel_m)
+            .fold(0.0, f64::max);
+        let mut line = format!(
+            "| {mu:.1} | {longest:.1} | {:+.4} |",
+            pct_slope(&runs, &sel(&reference(slides)), mu)
+        );
         for v in &variants {
             let o = sel(acc(v, SLIDES, 0.0).expect("pass"));
             line += &format!(" {:+.4} |", pct_slope(&runs, &o, mu));
             if !v.starts_with("f64") {
                 let o64 = sel(acc(&f64_of(v), SLIDES, 0.0).expect("f64 pass"));
-                line += &format!(" {:.1} |", 1e3 * worst(o.iter().zip(&o64).map(|(a, b)| a.total_travel_m - b.total_travel_m)));
+                line += &format!(
+                    " {:.1} |",
+                    1e3 * worst(
+                        o.iter()
+                            .zip(&o64)
+                            .map(|(a, b)| a.total_travel_m - b.total_travel_m)
+                    )
+                );
             }
         }
         println!("{line}");
@@ -496,20 +594,37 @@ fn summarize(args: &[String]) {
     println!("\n## E8: launch speed from total travel at 20°, 10–50 mph (pedimpact's tests: dummy < 3 %, puck < 0.5 %)\n");
     println!("| variant | dummy E8 worst (%) | dummy max \\|throw − f64 same build\\| (mm) | puck E8 worst (%) |");
     println!("|---|---|---|---|");
-    let (sd, sp) = (experiment(&input, SPEEDS_DUMMY), experiment(&input, SPEEDS_PUCK));
-    println!("| pedimpact itself | {:.3} | — | {:.4} |", e8_worst(&sd.runs, &reference(sd)), e8_worst(&sp.runs, &reference(sp)));
+    let (sd, sp) = (
+        experiment(&input, SPEEDS_DUMMY),
+        experiment(&input, SPEEDS_PUCK),
+    );
+    println!(
+        "| pedimpact itself | {:.3} | — | {:.4} |",
+        e8_worst(&sd.runs, &reference(sd)),
+        e8_worst(&sp.runs, &reference(sp))
+    );
     for v in &variants {
-        let (Some(d), Some(p)) = (acc(v, SPEEDS_DUMMY, 0.0), acc(v, SPEEDS_PUCK, 0.0)) else { continue };
+        let (Some(d), Some(p)) = (acc(v, SPEEDS_DUMMY, 0.0), acc(v, SPEEDS_PUCK, 0.0)) else {
+            continue;
+        };
         let d64 = acc(&f64_of(v), SPEEDS_DUMMY, 0.0).expect("f64 pass");
         println!(
             "| {v} | {:.3} | {:.1} | {:.4} |",
             e8_worst(&sd.runs, d),
-            1e3 * worst(d.iter().zip(d64).map(|(a, b)| a.total_travel_m - b.total_travel_m)),
+            1e3 * worst(
+                d.iter()
+                    .zip(d64)
+                    .map(|(a, b)| a.total_travel_m - b.total_travel_m)
+            ),
             e8_worst(&sp.runs, p)
         );
     }
 
-    let longest = slides.runs.iter().map(|r| r.closed_form.total_travel_m).fold(0.0, f64::max);
+    let longest = slides
+        .runs
+        .iter()
+        .map(|r| r.closed_form.total_travel_m)
+        .fold(0.0, f64::max);
     println!("\nLongest E1 slide (closed form): {longest:.1} m.");
     for x in [1.0f32, 10.0, 50.0, 90.0, 100.0] {
         println!(

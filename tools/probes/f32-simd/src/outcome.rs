@@ -47,7 +47,10 @@ impl Outcome {
             && eq(self.airborne_time_s, o.airborne_time_s)
             && eq(self.airborne_distance_m, o.airborne_distance_m)
             && eq(self.max_penetration_ground_m, o.max_penetration_ground_m)
-            && eq(self.max_joint_limit_excess_rad, o.max_joint_limit_excess_rad)
+            && eq(
+                self.max_joint_limit_excess_rad,
+                o.max_joint_limit_excess_rad,
+            )
             && eq(self.max_joint_gap_m, o.max_joint_gap_m)
     }
 }

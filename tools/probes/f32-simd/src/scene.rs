@@ -146,7 +146,10 @@ fn insert_dummy(
     velocity_mps: [f64; 3],
     at: impl Fn([f64; 3]) -> [f64; 3],
 ) {
-    assert!(!d.support_until_contact, "the probe's scenes are not supported");
+    assert!(
+        !d.support_until_contact,
+        "the probe's scenes are not supported"
+    );
     for s in &d.segments {
         let q = s.rotation_xyzw;
         let rb = RigidBodyBuilder::dynamic()
@@ -214,14 +217,26 @@ fn insert_dummy(
             .local_frame2(Pose::from_parts(centre - v(c.com_m), rj))
             .contacts_enabled(false);
         if let Some(g) = &jm.girdle {
-            b = girdle_slide(b, JointAxis::LinZ, g.range_m, g.stiffness_n_per_m, g.damping_ns_per_m);
+            b = girdle_slide(
+                b,
+                JointAxis::LinZ,
+                g.range_m,
+                g.stiffness_n_per_m,
+                g.damping_ns_per_m,
+            );
             if g.medial_m > 0.0 {
                 let range = if jm.right_side {
                     [-g.medial_m, 0.0]
                 } else {
                     [0.0, g.medial_m]
                 };
-                b = girdle_slide(b, JointAxis::LinX, range, g.medial_stiffness_n_per_m, g.damping_ns_per_m);
+                b = girdle_slide(
+                    b,
+                    JointAxis::LinX,
+                    range,
+                    g.medial_stiffness_n_per_m,
+                    g.damping_ns_per_m,
+                );
             }
         }
         for (i, axis) in ANG_AXES.iter().enumerate().take(jm.dofs) {
@@ -241,12 +256,17 @@ fn insert_dummy(
             b = b
                 .limits(JointAxis::AngY, [-range as Real, range as Real])
                 .motor_model(JointAxis::AngY, MotorModel::ForceBased)
-                .motor_position(JointAxis::AngY, 0.0, k as Real, jm.damping_nms_per_rad as Real);
+                .motor_position(
+                    JointAxis::AngY,
+                    0.0,
+                    k as Real,
+                    jm.damping_nms_per_rad as Real,
+                );
         }
-        let handle = w
-            .physics
-            .impulse_joints
-            .insert(w.ped[jm.parent], w.ped[jm.child], b.build(), true);
+        let handle =
+            w.physics
+                .impulse_joints
+                .insert(w.ped[jm.parent], w.ped[jm.child], b.build(), true);
         w.joints.push(LimitState {
             handle,
             dofs: jm.dofs,
@@ -292,8 +312,12 @@ fn joint_angles_rad(physics: &PhysicsWorld, j: &ImpulseJoint) -> [f64; 3] {
 /// pedimpact's `joint_gap`: anchor distance less the girdle's allowed slide, m.
 fn joint_gap(physics: &PhysicsWorld, j: &ImpulseJoint) -> f64 {
     let (b1, b2) = (&physics.bodies[j.body1()], &physics.bodies[j.body2()]);
-    let a1 = b1.position().transform_point(j.data.local_frame1.translation);
-    let a2 = b2.position().transform_point(j.data.local_frame2.translation);
+    let a1 = b1
+        .position()
+        .transform_point(j.data.local_frame1.translation);
+    let a2 = b2
+        .position()
+        .transform_point(j.data.local_frame2.translation);
     let mut d = a2 - a1;
     for (mask, axis, unit) in [
         (JointAxesMask::LIN_Z, JointAxis::LinZ, Vector::Z),
@@ -324,7 +348,10 @@ impl World {
             let Some(j) = self.physics.impulse_joints.get(st.handle) else {
                 continue;
             };
-            let (b1, b2) = (&self.physics.bodies[j.body1()], &self.physics.bodies[j.body2()]);
+            let (b1, b2) = (
+                &self.physics.bodies[j.body1()],
+                &self.physics.bodies[j.body2()],
+            );
             let a = joint_angles_rad(&self.physics, j);
             let reach = LIMIT_MARGIN_RAD
                 + LIMIT_REACH_STEPS * (b2.angvel() - b1.angvel()).length() as f64 * dt;
@@ -390,8 +417,10 @@ impl World {
         let p = &self.physics;
         let (mut first, mut depth, mut self_depth) = (None, 0.0f64, 0.0f64);
         for pair in p.narrow_phase.contact_pairs() {
-            let (Some(c1), Some(c2)) = (p.colliders.get(pair.collider1), p.colliders.get(pair.collider2))
-            else {
+            let (Some(c1), Some(c2)) = (
+                p.colliders.get(pair.collider1),
+                p.colliders.get(pair.collider2),
+            ) else {
                 continue;
             };
             let (Some(h1), Some(h2)) = (c1.parent(), c2.parent()) else {
@@ -488,7 +517,10 @@ pub fn simulate(run: &Run, offset_x_m: f64) -> Outcome {
         w.update_com_frame();
         let time_s = step as f64 * dt;
         let st = states(&w);
-        if st.iter().any(|(x, u)| x.iter().chain(u).any(|c| !c.is_finite())) {
+        if st
+            .iter()
+            .any(|(x, u)| x.iter().chain(u).any(|c| !c.is_finite()))
+        {
             finite = false;
             break;
         }

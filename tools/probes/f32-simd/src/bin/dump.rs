@@ -9,10 +9,10 @@
 mod data;
 
 use data::*;
+use pedimpact::core::clock::thread_cpu_s;
 use pedimpact::dummy::anthropometry::ZeroShape;
 use pedimpact::dummy::joints::{JointKind, Side, JOINTS};
 use pedimpact::model::PedestrianModel;
-use pedimpact::core::clock::thread_cpu_s;
 use pedimpact::report::closed_form;
 use pedimpact::report::ensemble::percentile;
 use pedimpact::run_state::SolverSettings;
@@ -52,7 +52,9 @@ fn body_of(m: &pedimpact::Model) -> Body {
                 "the probe builds the shipped impulse joints"
             );
             assert!(
-                d.joints.iter().all(|j| j.passive.iter().all(Option::is_none)),
+                d.joints
+                    .iter()
+                    .all(|j| j.passive.iter().all(Option::is_none)),
                 "the probe models the default spring joints, not `joint_moments: passive`"
             );
             let body = &d.body;
@@ -184,7 +186,9 @@ fn reference(o: &pedimpact::RunOutcome) -> Reference {
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let out = args.get(1).expect("usage: dump OUT.json [REPEATS]");
-    let repeats: usize = args.get(2).map_or(3, |r| r.parse().expect("REPEATS: a count"));
+    let repeats: usize = args
+        .get(2)
+        .map_or(3, |r| r.parse().expect("REPEATS: a count"));
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../..");
     let mut experiments = Vec::new();
     for file in FILES {
@@ -233,7 +237,10 @@ fn main() {
                 }
             })
             .collect();
-        eprintln!("{file}: pedimpact {:.3} s CPU per sweep (median of {repeats})", percentile(&cpu, 50.0));
+        eprintln!(
+            "{file}: pedimpact {:.3} s CPU per sweep (median of {repeats})",
+            percentile(&cpu, 50.0)
+        );
         experiments.push(Experiment {
             file: file.to_string(),
             runs,

@@ -70,6 +70,10 @@ pub struct IntegratorModel {
     pub contact_recycling: bool,
     /// Fixed or phase-adaptive solver settings (`src/run/phases.rs`).
     pub phases: scenario::Phases,
+    /// rapier's joint warm start (`warmstart_joints`: each substep starts the joints from the previous
+    /// step's impulses). Off, as rapier's default; not a scenario field: `examples/equal_accuracy.rs` sets
+    /// it to measure what it buys (docs/performance.md).
+    pub warmstart_joints: bool,
 }
 
 /// What the log records (the scenario's `record:` block).
@@ -166,6 +170,7 @@ pub fn compile(run: &RunSpec) -> Model {
             }),
             contact_recycling: i.contact_recycling,
             phases: i.phases,
+            warmstart_joints: false,
         },
         record: RecordModel {
             pose_every_n_steps: s.record.pose_every,

@@ -70,6 +70,7 @@ pub fn build(model: &Model) -> RunState {
     // impact's settings; `src/run/phases.rs` may change them between steps).
     SolverSettings::impact(model).apply(p);
     p.contact_recycling = i.contact_recycling;
+    p.warmstart_joints = i.warmstart_joints;
     p.friction_model = match i.friction_model {
         FrictionModel::Coulomb => rapier3d_f64::dynamics::FrictionModel::Coulomb,
         FrictionModel::Simplified => rapier3d_f64::dynamics::FrictionModel::Simplified,

@@ -85,9 +85,11 @@ fn e2_dummy_deceleration_within_0_7_percent() {
     assert!(e.abs() < 0.7, "E2 dummy: {e:.3} % (target 0.7 %)");
 }
 
-/// E3–E7 from one batch; returns (E5 slope error %, E6 slope error %, worst E7 error %).
+/// E3–E7 from one batch of the shipped file, run once for the tests that read it; returns (E5 slope error
+/// %, E6 slope error %, worst E7 error %).
 fn e3_e7() -> (f64, f64, f64) {
-    e3_e7_of(&run_scenario("e3-e7-launch-angle-dummy.yaml"))
+    static E3_E7: std::sync::OnceLock<(f64, f64, f64)> = std::sync::OnceLock::new();
+    *E3_E7.get_or_init(|| e3_e7_of(&run_scenario("e3-e7-launch-angle-dummy.yaml")))
 }
 
 fn e3_e7_of(results: &[RunResult]) -> (f64, f64, f64) {
@@ -221,4 +223,64 @@ fn e8_dummy_searle_speed_within_3_percent() {
     let worst = e8_worst_searle_pct(&results, "dummy");
     worst_health(&results);
     assert!(worst < 3.0, "E8 dummy: worst {worst:.3} % (target 3 %)");
+}
+
+/// The free phase of a vehicle run (`integrator.phases: adaptive`, `src/run/phases.rs`): once the car has
+/// let go of the pedestrian, E9's runs are solved at E1–E8's PGS iterations (`FREE_PGS_ITERATIONS`) and
+/// 20 mm prediction, but with the impact's step, substeps and contacts (E9's 4000 Hz at damping ratio 1,
+/// where E1–E8 use 300 Hz), a combination no shipped file validates. What those steps carry is a dummy
+/// thrown, landing, tumbling and sliding to rest: E3–E7's 17 launches. Run at exactly the free settings
+/// E9's file gets, they meet the shipped file's targets (E5 < 6 %, E7 < 3 %) and the solver-health bar of
+/// issue 27 (penetration ≤ 5 mm, joint-limit excess ≤ 2°, health unflagged); E3 and E4 within twice the
+/// integrator's flight-time bias (dt/substeps, 0.25 ms) at the shortest flight (5°: 0.2385 s, so 0.21 %).
+/// Measured 2026-12-22: E3/E4 0.160 %, E5 −3.51 %, E7 2.99 % (45°), worst gap 1.01 mm, penetration
+/// 0.17 mm. (At 2 PGS it holds too, E7 2.46 %, but saves 4 % of E9's instructions: docs/performance.md.)
+#[test]
+fn the_free_phase_settings_meet_e3_to_e7_and_the_health_bar() {
+    use pedimpact::run::phases::SolverSettings;
+    use pedimpact::units::{Frequency, Length, Time};
+    let e9 = pedimpact::scenario::load(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("scenarios/paper/e9-scenario-1.yaml"),
+    )
+    .expect("E9 loads");
+    let e9 = pedimpact::model::compile(&e9[0]);
+    let free = SolverSettings::free(&SolverSettings::impact(&e9));
+    let soft = free.contact_softness.expect("E9 sets its contacts");
+    eprintln!("free phase of E9: {}", free.describe());
+    let results = common::run_scenario_with("e3-e7-launch-angle-dummy.yaml", |r| {
+        let i = &mut r.scenario.integrator;
+        (i.dt, i.substeps, i.pgs_iterations) = (
+            Time(e9.integrator.dt_s),
+            free.substeps,
+            Some(free.pgs_iterations),
+        );
+        i.contact_frequency = Some(Frequency(soft.natural_frequency_hz));
+        i.contact_damping_ratio = Some(soft.damping_ratio);
+        i.prediction_distance = Some(Length(free.prediction_distance_m));
+    });
+    let (mut e3, mut e4, mut shortest_s) = (0.0f64, 0.0f64, f64::INFINITY);
+    for r in &results {
+        let cf = launch_closed_form(30.0 * MPH, param(r, "launch.angle"), 0.6);
+        e3 = e3.max(pct(metric(r, "airborne_time_s"), cf.airborne_time_s).abs());
+        e4 = e4.max(pct(metric(r, "airborne_distance_m"), cf.airborne_distance_m).abs());
+        shortest_s = shortest_s.min(cf.airborne_time_s);
+        let excess = metric(r, "max_joint_limit_excess_rad").to_degrees();
+        let pen = metric(r, "max_penetration_ground_m").max(metric(r, "max_penetration_self_m"));
+        assert!(
+            metric(r, "health_flag") == 0.0 && pen <= 5e-3 && excess <= 2.0,
+            "{}: health {:?}",
+            r.run_id,
+            health(r)
+        );
+    }
+    let (e5, _, e7) = e3_e7_of(&results);
+    let bound = 2.0 * 100.0 * e9.integrator.dt_s / free.substeps as f64 / shortest_s;
+    eprintln!("free phase: E3 worst {e3:.3} %, E4 worst {e4:.3} % (bound {bound:.3} %)");
+    assert!(
+        e3 < bound && e4 < bound,
+        "E3 {e3:.3} %, E4 {e4:.3} % (bound {bound:.3} %)"
+    );
+    assert!(e5.abs() < 6.0, "E5 dummy slope: {e5:.2} % (target 6 %)");
+    assert!(e7 < 3.0, "E7 dummy: worst {e7:.2} % (target 3 %)");
 }

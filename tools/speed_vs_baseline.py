@@ -116,6 +116,11 @@ def callgrind_ir(binary, files, tmp):
 # 2026-12-22), this checkout with `phases: fixed` (vehicle workloads only; the same files otherwise).
 VARIANTS = ("base", "new", "fixed")
 
+# pedimpact's cheapest solver setting within the MuJoCo peer's bar (≤ 5 mm penetration, ≤ 2° joint-limit
+# excess) on the E7 landings, among those `examples/equal_accuracy.rs` sweeps, whose neighbours (2 PGS; 1 ms
+# with 4 substeps) pass too: measured 2026-12-22, docs/performance.md. Only the peer comparison uses it.
+EQ_SETTING = {"dt": "2 ms", "substeps": "8", "pgs_iterations": "1"}
+
 
 def main():
     base, new, reps, samples, est_reps = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
@@ -254,13 +259,26 @@ def peer(new, peer_dir, py, e7_files, tmp):
     env = dict(os.environ, PYTHONPATH=peer_dir)
     proc = subprocess.Popen(["taskset", "-c", "1", py, "-c", code],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, cwd=tmp)
-    ours = []
+    # pedimpact's own cheapest setting at the same bar, found as MuJoCo's was (a sweep over step, substeps
+    # and iterations: `cargo run --release --example equal_accuracy`, docs/performance.md): the E7 file at
+    # EQ_SETTING, timed alternately with the shipped file.
+    eq_files = []
+    for f in e7_files:
+        g = os.path.join(tmp, "eq-" + os.path.basename(f))
+        text = open(f).read()
+        for k, v in EQ_SETTING.items():
+            text, n = re.subn(rf"(?m)^(  {k}:) .*$", rf"\g<1> {v}", text)
+            assert n == 1, f"{f}: no integrator.{k} line"
+        open(g, "w").write(text)
+        eq_files.append(g)
+    ours, eq = [], []
     out = {}
     t = threading.Thread(target=lambda: out.update(o=proc.communicate()))
     t.start()
-    while t.is_alive() or len(ours) < 3:
-        s = run_workload(new, e7_files, tmp, cpus="0")
-        ours.append(dict(per10=10 * s["cpu_s"] / s["sim_s"], pen=s["pen_g"], exc=s["excess"], during=t.is_alive()))
+    while t.is_alive() or len(ours) < 3 or len(eq) < 3:
+        for files, acc in ((e7_files, ours), (eq_files, eq)):
+            s = run_workload(new, files, tmp, cpus="0")
+            acc.append(dict(per10=10 * s["cpu_s"] / s["sim_s"], pen=s["pen_g"], exc=s["excess"], during=t.is_alive()))
     t.join()
     if proc.returncode != 0:
         print(f"\nMuJoCo peer: its timing failed: {out['o'][1].decode(errors='replace')[-1000:]}")
@@ -279,6 +297,11 @@ def peer(new, peer_dir, py, e7_files, tmp):
           f" MuJoCo {mj_version} {mj:.3f} s CPU per 10 s (wall {mj_wall:.3f} s; the mean of the four landings' medians of 5): **pedimpact/MuJoCo {p / mj:.2f}** (CPU / CPU)")
     print(f"  accuracy: pedimpact worst ground penetration {1e3 * ours[-1]['pen']:.2f} mm, worst joint-limit excess "
           f"{__import__('math').degrees(ours[-1]['exc']):.2f} deg; MuJoCo worst over the four landings {macc[0]} mm, {macc[1]} deg")
+    e = med([o["per10"] for o in eq if o["during"]] or [o["per10"] for o in eq])
+    setting = ", ".join(f"{k} {v}" for k, v in EQ_SETTING.items())
+    print(f"  pedimpact at its own equal-accuracy setting ({setting}; the shipped file otherwise): {e:.3f} s CPU per 10 s"
+          f" simulated: **pedimpact/MuJoCo {e / mj:.2f}**; accuracy: worst ground penetration {1e3 * eq[-1]['pen']:.2f} mm,"
+          f" worst joint-limit excess {__import__('math').degrees(eq[-1]['exc']):.2f} deg")
 
 
 if __name__ == "__main__":

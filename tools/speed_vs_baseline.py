@@ -117,8 +117,9 @@ def callgrind_ir(binary, files, tmp):
 VARIANTS = ("base", "new", "fixed")
 
 # pedimpact's cheapest solver setting within the MuJoCo peer's bar (≤ 5 mm penetration, ≤ 2° joint-limit
-# excess) on the E7 landings, among those `examples/equal_accuracy.rs` sweeps, whose neighbours (2 PGS; 1 ms
-# with 4 substeps) pass too: measured 2026-12-22, docs/performance.md. Only the peer comparison uses it.
+# excess) on the E7 landings, among those `examples/equal_accuracy.rs` sweeps, whose better-converged
+# neighbours (2 PGS; 1 ms with 4 substeps) pass too: measured 2026-12-22, docs/performance.md. Only the peer
+# comparison uses it.
 EQ_SETTING = {"dt": "2 ms", "substeps": "8", "pgs_iterations": "1"}
 
 

@@ -10,13 +10,14 @@
 //! its landings; MuJoCo was timed at its cheapest setting that meets it, and this prints which of these
 //! settings meet it, so that pedimpact can be timed the same way.
 
-use pedimpact::core::clock::thread_cpu_s;
+#[path = "support/landings.rs"]
+mod landings;
+
+use landings::{e3_e7, load, side_by_side};
 use pedimpact::core::units::{Frequency, Time};
-use pedimpact::dummy::measure::worst_joint_limit_excess;
-use pedimpact::model;
-use pedimpact::report::closed_form;
-use pedimpact::run::{self, NoObserver, RunOutcome};
-use pedimpact::scenario::{self, RunSpec};
+use pedimpact::model::{self, Model};
+use pedimpact::report::ensemble::percentile;
+use pedimpact::scenario::RunSpec;
 
 /// One solver setting: step (s), substeps, PGS iterations per substep, contact frequency (Hz).
 #[derive(Clone, Copy)]
@@ -46,36 +47,9 @@ impl Setting {
     }
 }
 
-/// What one pass over the 17 landings measured.
-#[derive(Default, Clone)]
-struct Pass {
-    cpu_s: f64,
-    sim_s: f64,
-    pen_ground_m: f64,
-    pen_self_m: f64,
-    gap_m: f64,
-    excess_rad: f64,
-    excess_joint: String,
-    e3_pct: f64,
-    e4_pct: f64,
-    e7_pct: f64,
-    unhealthy: usize,
-}
-
-fn metric(o: &RunOutcome, name: &str) -> f64 {
-    o.metrics
-        .iter()
-        .find(|m| m.name == name)
-        .map_or(f64::NAN, |m| m.value)
-}
-
-fn pct(x: f64, reference: f64) -> f64 {
-    100.0 * (x - reference) / reference
-}
-
-fn pass(runs: &[RunSpec], s: Setting) -> Pass {
-    let models: Vec<_> = runs
-        .iter()
+/// The 17 landings compiled at one setting.
+fn compile(runs: &[RunSpec], s: Setting) -> Vec<Model> {
+    runs.iter()
         .map(|r| {
             let mut r = r.clone();
             let i = &mut r.scenario.integrator;
@@ -85,51 +59,7 @@ fn pass(runs: &[RunSpec], s: Setting) -> Pass {
             m.integrator.warmstart_joints = s.warmstart_joints;
             m
         })
-        .collect();
-    let t = thread_cpu_s();
-    let outcomes: Vec<RunOutcome> = models
-        .iter()
-        .map(|m| run::simulate(m, &mut NoObserver).expect("runs"))
-        .collect();
-    let mut p = Pass {
-        cpu_s: thread_cpu_s() - t,
-        ..Pass::default()
-    };
-    for ((o, m), r) in outcomes.iter().zip(&models).zip(runs) {
-        p.sim_s += o.steps as f64 * m.integrator.dt_s;
-        p.pen_ground_m = p.pen_ground_m.max(metric(o, "max_penetration_ground_m"));
-        p.pen_self_m = p.pen_self_m.max(metric(o, "max_penetration_self_m"));
-        p.gap_m = p.gap_m.max(metric(o, "max_joint_gap_m"));
-        if metric(o, "health_flag") != 0.0 {
-            p.unhealthy += 1;
-        }
-        if let Some((j, v)) = worst_joint_limit_excess(&o.metrics) {
-            if v > p.excess_rad {
-                p.excess_rad = v;
-                p.excess_joint = j.to_string();
-            }
-        }
-        let launch = r.scenario.launch.as_ref().expect("E7 launches");
-        let (v, th, mu, g) = (launch.speed.0, launch.angle.0, 0.6, m.gravity_mps2);
-        let e3 = pct(
-            metric(o, "airborne_time_s"),
-            closed_form::airborne_time(v, th, g),
-        );
-        let e4 = pct(
-            metric(o, "airborne_distance_m"),
-            closed_form::range(v, th, g),
-        );
-        let e7 = pct(metric(o, "total_travel_m"), closed_form::eq48(v, th, mu, g));
-        p.e3_pct = p.e3_pct.max(e3.abs());
-        p.e4_pct = p.e4_pct.max(e4.abs());
-        p.e7_pct = p.e7_pct.max(e7.abs());
-    }
-    p
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
+        .collect()
 }
 
 fn main() {
@@ -137,9 +67,7 @@ fn main() {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(3);
-    let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("scenarios/paper/e3-e7-launch-angle-dummy.yaml");
-    let runs = scenario::load(&file).expect("the shipped E7 file loads");
+    let runs = load("scenarios/paper/e3-e7-launch-angle-dummy.yaml");
     let s = |dt_ms: f64, substeps, pgs, contact_hz, warmstart_joints| Setting {
         dt_s: dt_ms * 1e-3,
         substeps,
@@ -159,37 +87,25 @@ fn main() {
         s(2.5, 10, 1, 300.0, false),
         s(3.0, 12, 1, 300.0, false),
     ];
-    let mut cpu: Vec<Vec<f64>> = vec![vec![]; settings.len()];
-    let mut last: Vec<Pass> = vec![Pass::default(); settings.len()];
-    for rep in 0..reps {
-        for k in 0..settings.len() {
-            // Rotate which setting goes first, so that no setting always runs on a warm or cold cache.
-            let i = (k + rep) % settings.len();
-            let p = pass(&runs, settings[i]);
-            cpu[i].push(p.cpu_s / p.sim_s * 10.0);
-            last[i] = p;
-        }
-    }
+    let models: Vec<Vec<Model>> = settings.iter().map(|&st| compile(&runs, st)).collect();
+    let measured = side_by_side(&models, reps);
+    let per10 = |k: usize| 10.0 * percentile(&measured[k].cpu_s, 50.0) / measured[k].sim_s;
     println!("| setting | CPU s per 10 s simulated (median of {reps}) | vs shipped | ground penetration (mm) | self (mm) | joint-limit excess (°) | joint gap (mm) | health flags | E3 worst (%) | E4 worst (%) | E7 worst (%) | within 5 mm and 2° |");
     println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
-    let shipped = median(cpu[0].clone());
-    for (i, st) in settings.iter().enumerate() {
-        let p = &last[i];
-        let c = median(cpu[i].clone());
+    for (k, (st, p)) in settings.iter().zip(&measured).enumerate() {
+        let [e3, e4, _, _, e7] = e3_e7(&models[k], &p.outcomes);
         let ok = p.pen_ground_m <= 5e-3 && p.pen_self_m <= 5e-3 && p.excess_rad.to_degrees() <= 2.0;
         println!(
-            "| {} | {c:.3} | {:.3} | {:.2} | {:.2} | {:.2} {} | {:.2} | {} | {:.3} | {:.3} | {:.3} | {} |",
+            "| {} | {:.3} | {:.3} | {:.2} | {:.2} | {:.2} {} | {:.2} | {} | {e3:.3} | {e4:.3} | {e7:.3} | {} |",
             st.label(),
-            c / shipped,
+            per10(k),
+            per10(k) / per10(0),
             p.pen_ground_m * 1e3,
             p.pen_self_m * 1e3,
             p.excess_rad.to_degrees(),
             p.excess_joint,
             p.gap_m * 1e3,
             p.unhealthy,
-            p.e3_pct,
-            p.e4_pct,
-            p.e7_pct,
             if ok { "yes" } else { "no" }
         );
     }

@@ -85,18 +85,30 @@ fn e2_dummy_deceleration_within_0_7_percent() {
     assert!(e.abs() < 0.7, "E2 dummy: {e:.3} % (target 0.7 %)");
 }
 
-/// E3–E7 from one batch of the shipped file, run once for the tests that read it; returns (E5 slope error
-/// %, E6 slope error %, worst E7 error %).
-fn e3_e7() -> (f64, f64, f64) {
-    static E3_E7: std::sync::OnceLock<(f64, f64, f64)> = std::sync::OnceLock::new();
+/// E3–E7 of the 17 launches against their closed forms, %.
+#[derive(Clone, Copy, Debug)]
+struct Launches {
+    /// Worst airborne-time and airborne-distance errors (E3, E4).
+    e3_worst: f64,
+    e4_worst: f64,
+    /// Landing-slope and Searle-slope errors (E5, E6).
+    e5: f64,
+    e6: f64,
+    /// Worst total-travel error (E7).
+    e7_worst: f64,
+}
+
+/// E3–E7 from one batch of the shipped file, run once for the tests that read it.
+fn e3_e7() -> Launches {
+    static E3_E7: std::sync::OnceLock<Launches> = std::sync::OnceLock::new();
     *E3_E7.get_or_init(|| e3_e7_of(&run_scenario("e3-e7-launch-angle-dummy.yaml")))
 }
 
-fn e3_e7_of(results: &[RunResult]) -> (f64, f64, f64) {
+fn e3_e7_of(results: &[RunResult]) -> Launches {
     assert_eq!(results.len(), 17);
     let v = 30.0 * MPH;
     let mu: f64 = 0.6;
-    let mut w7 = 0.0f64;
+    let (mut w3, mut w4, mut w7) = (0.0f64, 0.0f64, 0.0f64);
     let (mut dvz, mut dvx, mut searle_x, mut travel) = (vec![], vec![], vec![], vec![]);
     let (mut kin_z, mut kin_x) = (vec![], vec![]);
     for r in results {
@@ -115,7 +127,7 @@ fn e3_e7_of(results: &[RunResult]) -> (f64, f64, f64) {
             metric(r, "landing_duration_s"),
         );
         eprintln!("dummy θ {:4.1}°: t_a {e3:+.3} %, D_a {e4:+.3} %, D_total {e7:+.3} %, Δv_x {x:.3}, Δv_z {zk:.3} (impulse {z:.3}, landing {:.1} ms) m/s", th.to_degrees(), 1e3 * tl);
-        w7 = w7.max(e7.abs());
+        (w3, w4, w7) = (w3.max(e3.abs()), w4.max(e4.abs()), w7.max(e7.abs()));
         // E5's linear region: Δv_z below 15 mph.
         if z < 15.0 * MPH {
             dvz.push(z);
@@ -141,12 +153,18 @@ fn e3_e7_of(results: &[RunResult]) -> (f64, f64, f64) {
         kin_z.len()
     );
     eprintln!("E5 dummy slope {s5:.4} ({e5:+.2} %, {} points), E6 slope {s6:.4} ({e6:+.3} %), E7 worst {w7:.2} %", dvz.len());
-    (e5, e6, w7)
+    Launches {
+        e3_worst: w3,
+        e4_worst: w4,
+        e5,
+        e6,
+        e7_worst: w7,
+    }
 }
 
 #[test]
 fn e3_e5_dummy_landing_slope_within_6_percent_of_mu() {
-    let (e5, _, _) = e3_e7();
+    let e5 = e3_e7().e5;
     assert!(e5.abs() < 6.0, "E5 dummy slope: {e5:.2} % (target 6 %)");
 }
 
@@ -154,7 +172,7 @@ fn e3_e5_dummy_landing_slope_within_6_percent_of_mu() {
 /// measured worst +2.82 % (50°), 5–20° within 0.5 %.
 #[test]
 fn e7_dummy_total_travel_within_3_percent_of_eq_48() {
-    let (_, _, w7) = e3_e7();
+    let w7 = e3_e7().e7_worst;
     assert!(w7 < 3.0, "E7 dummy: worst {w7:.2} % (target 3 %)");
 }
 
@@ -198,7 +216,12 @@ fn solver_convergence_moves_e5_to_e7() {
             (i.dt, i.substeps, i.pgs_iterations) = (Time(dt), substeps, Some(pgs));
             i.contact_frequency = Some(Frequency(hz));
         });
-        let (e5, e6, e7) = e3_e7_of(&results);
+        let Launches {
+            e5,
+            e6,
+            e7_worst: e7,
+            ..
+        } = e3_e7_of(&results);
         eprintln!("solver {name}: E5 {e5:+.2} %, E6 {e6:+.2} %, E7 worst {e7:.2} %");
         assert!(e5 < 0.0 && e6 > 0.0, "{name}: E5 {e5:+.2} %, E6 {e6:+.2} %");
         e6s.push(e6);
@@ -212,7 +235,7 @@ fn solver_convergence_moves_e5_to_e7() {
 #[test]
 #[ignore = "the default dummy misses E6 (+1.44 %, target 0.6 %): see the doc comment and the issue-4 report"]
 fn e6_dummy_travel_slope_within_0_6_percent() {
-    let (_, e6, _) = e3_e7();
+    let e6 = e3_e7().e6;
     assert!(e6.abs() < 0.6, "E6 dummy slope: {e6:.3} % (target 0.6 %)");
 }
 
@@ -259,11 +282,9 @@ fn the_free_phase_settings_meet_e3_to_e7_and_the_health_bar() {
         i.contact_damping_ratio = Some(soft.damping_ratio);
         i.prediction_distance = Some(Length(free.prediction_distance_m));
     });
-    let (mut e3, mut e4, mut shortest_s) = (0.0f64, 0.0f64, f64::INFINITY);
+    let mut shortest_s = f64::INFINITY;
     for r in &results {
         let cf = launch_closed_form(30.0 * MPH, param(r, "launch.angle"), 0.6);
-        e3 = e3.max(pct(metric(r, "airborne_time_s"), cf.airborne_time_s).abs());
-        e4 = e4.max(pct(metric(r, "airborne_distance_m"), cf.airborne_distance_m).abs());
         shortest_s = shortest_s.min(cf.airborne_time_s);
         let excess = metric(r, "max_joint_limit_excess_rad").to_degrees();
         let pen = metric(r, "max_penetration_ground_m").max(metric(r, "max_penetration_self_m"));
@@ -274,7 +295,13 @@ fn the_free_phase_settings_meet_e3_to_e7_and_the_health_bar() {
             health(r)
         );
     }
-    let (e5, _, e7) = e3_e7_of(&results);
+    let Launches {
+        e3_worst: e3,
+        e4_worst: e4,
+        e5,
+        e7_worst: e7,
+        ..
+    } = e3_e7_of(&results);
     let bound = 2.0 * 100.0 * e9.integrator.dt_s / free.substeps as f64 / shortest_s;
     eprintln!("free phase: E3 worst {e3:.3} %, E4 worst {e4:.3} % (bound {bound:.3} %)");
     assert!(

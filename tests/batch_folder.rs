@@ -3,7 +3,7 @@
 //! (exit 74); a full disk stops the batch with exit 74 and a valid summary of what finished; a folder
 //! holding another batch is refused unless `--clean`; failure reasons reach stderr without a terminal.
 
-mod batch_util;
+use crate::batch_util;
 
 use batch_util::*;
 use std::path::Path;

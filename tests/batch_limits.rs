@@ -3,7 +3,7 @@
 //! count — quickly and without memory growth (the peak resident size of every child is checked; this file
 //! holds only these tests so that no other child counts); the limits can be raised by flags.
 
-mod batch_util;
+use crate::batch_util;
 
 use batch_util::*;
 

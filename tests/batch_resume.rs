@@ -2,7 +2,7 @@
 //! an uninterrupted batch; SIGINT / SIGTERM leave a valid summary of what finished, exit 130 / 143 and
 //! say how to resume; a changed scenario reruns only the runs it changed.
 
-mod batch_util;
+use crate::batch_util;
 
 use batch_util::*;
 use rand::{Rng, SeedableRng};

@@ -2,7 +2,7 @@
 //! run writes, byte for byte; `merge` refuses shards that are missing, given twice, incomplete, of another
 //! batch, or not shards at all.
 
-mod batch_util;
+use crate::batch_util;
 
 use batch_util::*;
 use std::path::PathBuf;

@@ -2,7 +2,7 @@
 //! run from the shipped `scenarios/paper/*-dummy.yaml`, on the dummy's whole-body centre of mass, each with
 //! a target tighter than Virtual CRASH's published dummy agreement (issue 4).
 
-mod common;
+use crate::common;
 use common::{e8_worst_searle_pct, fit, launch_closed_form, metric, param, pct, G, MPH};
 use pedimpact::batch::RunResult;
 
@@ -191,7 +191,7 @@ fn e7_dummy_total_travel_within_3_percent_of_eq_48() {
 /// `friction_model: simplified` gives +2.41 %, so it is not Coulomb's per-point friction; E6 also
 /// moves by several percent with the solver settings (a tumbling multibody), so one run per angle does not
 /// resolve it to 0.6 %.
-/// How E5–E7 move with the solver's convergence (`cargo test --release --test dummy_closed_form solver --
+/// How E5–E7 move with the solver's convergence (`cargo test --release --test suite dummy_closed_form::solver --
 /// --nocapture` prints them). Better converged, more of the light head and heels
 /// stick at landing, so the dummy departs further from the point-mass closed forms: measured 2026-12-14,
 /// (E5, E6, E7 worst) = (−5.04, +1.85, 2.82) % as shipped (1 ms, 4 substeps, 4 PGS, 300 Hz); (−5.93,

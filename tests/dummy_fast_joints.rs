@@ -3,7 +3,7 @@
 //! reference run that gives rapier every limit row at every step. Covers lying, standing, launched and
 //! vehicle-impact runs.
 
-mod common;
+use crate::common;
 
 use pedimpact::trace::{BodyState, Event, Metric, RunHeader, RunObserver, RunStatus, StepRecord};
 use pedimpact::{model, run, scenario};

@@ -21,7 +21,7 @@
 //!   leave the vehicle at ≥ 0.5 m/s; a dummy that stays on the stopped vehicle has no such distance).
 //! Each property is its own test over the same runs (computed once); failures list every offending member.
 
-mod common;
+use crate::common;
 use common::median;
 use pedimpact::report::ensemble::{point_id, spearman};
 use pedimpact::trace::{

@@ -6,9 +6,9 @@
 //!
 //! CI runs the cheap puck case (launch speed from total travel, launch angle and ground friction
 //! uncertain). The full dummy calibration (the generic-sedan worked example's prior, throw distance and
-//! head WAD) is `#[ignore]`d: `cargo test --release --test estimate_calibration -- --ignored --nocapture`.
+//! head WAD) is `#[ignore]`d: `cargo test --release --test suite estimate_calibration:: -- --ignored --nocapture`.
 
-mod common;
+use crate::common;
 use common::calibration::{bin, calibrate, check_coverage, Measured, PUCK};
 use std::path::Path;
 use std::process::Command;

@@ -23,9 +23,9 @@
 //! them. Never tuned: the sampling ranges come from gait data, not from these figures.
 //! 80 runs of 1.5 s: about 30 s of CPU (2026-12-22).
 
-mod common;
+use crate::common;
 use common::median;
-use pedimpact::batch::{self, BatchOptions, RunResult};
+use pedimpact::batch::RunResult;
 use pedimpact::report::ensemble::percentile;
 use std::path::Path;
 
@@ -164,13 +164,7 @@ fn lead_s(head_s: f64, part_s: f64) -> f64 {
 
 /// Runs `file` (scenarios/validation/) and compares its distribution with the published figures.
 fn comparisons(file: &str) -> Vec<Comparison> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("scenarios/validation")
-        .join(file);
-    let runs = batch::expand(&[path]).expect("shipped scenario loads");
-    let out = tempfile::tempdir().unwrap();
-    let opts = BatchOptions::summary_only(out.path());
-    let results = batch::run_all(&runs, &opts).unwrap();
+    let results = common::shipped(&format!("scenarios/validation/{file}"));
     let n = results.len();
     let (mut propped, mut speed, mut time, mut wad, mut elbow, mut shoulder) =
         (0u64, vec![], vec![], vec![], vec![], vec![]);

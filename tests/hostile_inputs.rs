@@ -3,7 +3,7 @@
 //! of the scenario loader and the log reader with a bounded number of cases (`tools/fuzz` runs the same
 //! generators for a given time).
 
-mod fuzz_gen;
+use crate::fuzz_gen;
 
 use proptest::prelude::*;
 use std::path::{Path, PathBuf};

@@ -5,7 +5,7 @@
 //! 5): mutations of `.pedimpact/` and of the logs between an interruption and `--resume`, a bounded number
 //! of cases (`tools/fuzz batch MINUTES` runs the same generator for a given time).
 
-mod fuzz_gen;
+use crate::fuzz_gen;
 
 use proptest::prelude::*;
 use std::path::{Path, PathBuf};

@@ -16,7 +16,7 @@
 //! change that moves a figure for a reason can copy the new value and band into the ledger, with the
 //! commit and a one-line reason.
 
-mod common;
+use crate::common;
 use common::{launch_closed_form, median, pct, G, MPH};
 use pedimpact::batch::{self, BatchOptions, RunResult};
 use pedimpact::report::batch::BatchRun;
@@ -94,6 +94,12 @@ fn read_ledger() -> LedgerFile {
 /// into a temporary batch folder; returns the batch's results and the report's reading of its summary.
 fn run_files(files: &[&str], keep: impl Fn(&str) -> bool) -> (Vec<RunResult>, Vec<BatchRun>) {
     run_files_with(files, keep, |_| {})
+}
+
+/// Every run of the shipped files, unchanged, in the files' order: the runs other tests of this binary
+/// read too ([`common::shipped`]), run once for all of them.
+fn shipped_files(files: &[&str]) -> Vec<RunResult> {
+    files.iter().flat_map(|f| common::shipped(f)).collect()
 }
 
 /// As [`run_files`], with `change` applied to every selected run first.
@@ -769,10 +775,10 @@ fn assert_ledger_part(set: Set, prefix: &str, figures: &[Figure]) {
 /// refuse them.
 #[test]
 fn ledger_ci() {
-    let (e18, _) = run_files(&E1_E8_FILES, |_| true);
+    let e18 = shipped_files(&E1_E8_FILES);
     let (_, e9_runs) = run_files(&E9_FILES, e9_ci_subset);
     assert_eq!(e9_runs.len(), 140, "the CI subset is 140 E9 runs");
-    let (side, _) = run_files(&SIDE_ON_FILES, |_| true);
+    let side = shipped_files(&SIDE_ON_FILES);
     let figures = |factor: f64| {
         let mut f = e1_e8(&e18, factor);
         f.extend(e9(&e9_runs, Set::Ci, factor));

@@ -2,7 +2,7 @@
 //! files in `scenarios/paper/`, each compared with its closed form at the target of the core issue
 //! (each tighter than Virtual CRASH's published agreement).
 
-mod common;
+use crate::common;
 use common::*;
 use pedimpact::batch::RunResult;
 

@@ -2,7 +2,7 @@
 //! (m·Δv − m·g·Δt over the landing), the solver used exactly the scenario's coefficients, and the same
 //! input gives byte-identical logs whatever the thread count.
 
-mod common;
+use crate::common;
 
 use pedimpact::log::read_log;
 use std::path::Path;

@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-mod common;
+use crate::common;
 use pedimpact::report::closed_form;
 use pedimpact::units::{FT, MPH, STANDARD_GRAVITY_MPS2 as G};
 

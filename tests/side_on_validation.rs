@@ -18,10 +18,9 @@
 //!   head strikes earlier than sedans, p < 0.05). No SUV PMHS figure was retrieved, so none is asserted.
 //! Every published-range comparison is printed; the test fails when the misses are not exactly the open gaps.
 //! 80 runs of 1.5 s: 10 s of wall time on 2 cores here (2026-12-20).
-mod common;
+use crate::common;
 use common::median;
-use pedimpact::batch::{self, BatchOptions, RunResult};
-use std::path::Path;
+use pedimpact::batch::RunResult;
 
 fn metric(r: &RunResult, name: &str) -> f64 {
     r.metrics
@@ -169,12 +168,8 @@ struct Configuration {
 }
 
 fn run(file: &str) -> Configuration {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/validation");
-    let runs = batch::expand(&[dir.join(file)]).expect("shipped scenario loads");
-    assert!(runs.len() >= 5, "{file}: ensembles of at least 5");
-    let out = tempfile::tempdir().unwrap();
-    let opts = BatchOptions::summary_only(out.path());
-    let results = batch::run_all(&runs, &opts).unwrap();
+    let results = common::shipped(&format!("scenarios/validation/{file}"));
+    assert!(results.len() >= 5, "{file}: ensembles of at least 5");
     let worst_health_m = results
         .iter()
         .map(|r| {

@@ -1,5 +1,5 @@
 # The fidelity ledger: every figure pedimpact is validated on, with its value, its band and the commit
-# whose model gave it. `cargo test --release --test ledger` (in CI) regenerates the `set: ci` figures and
+# whose model gave it. `cargo test --release --test suite ledger::` (in CI) regenerates the `set: ci` figures and
 # fails when one lies outside `value ± band`; `tools/ledger` regenerates the `set: full` ones (E9's full
 # sweeps, 10-15 minutes on 2 cores). How each figure is computed: tests/ledger.rs.
 #

@@ -5,14 +5,48 @@
 pub mod calibration;
 
 use pedimpact::batch::{self, BatchOptions, RunResult};
+use std::collections::BTreeMap;
 use std::path::Path;
+use std::sync::{Arc, Mutex, OnceLock};
 
 use pedimpact::report::closed_form;
 pub use pedimpact::units::{MPH, STANDARD_GRAVITY_MPS2 as G};
 
 /// Runs every run of `scenarios/paper/<file>` (no logs) and asserts each came to rest.
 pub fn run_scenario(file: &str) -> Vec<RunResult> {
-    run_scenario_with(file, |_| {})
+    let results = shipped(&format!("scenarios/paper/{file}"));
+    for r in &results {
+        assert_eq!(
+            r.status, "rest",
+            "{} ended {} {}",
+            r.run_id, r.status, r.detail
+        );
+    }
+    results
+}
+
+/// The runs of the shipped scenario file `rel` (relative to the repository, e.g.
+/// `scenarios/validation/side-on-sedan-40kmh.yaml`), run without logs, in the file's order: run once per
+/// test binary and shared by every test that reads the file unchanged. A run's results do not depend on
+/// the runs it is batched with or on the thread that runs it (the batch's determinism), so the tests read
+/// the same numbers as if each ran the file itself.
+pub fn shipped(rel: &str) -> Vec<RunResult> {
+    type Cell = Arc<OnceLock<Vec<RunResult>>>;
+    static RUNS: Mutex<BTreeMap<String, Cell>> = Mutex::new(BTreeMap::new());
+    let cell = RUNS
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .entry(rel.to_string())
+        .or_default()
+        .clone();
+    cell.get_or_init(|| {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(rel);
+        let runs = batch::expand(&[path]).expect("shipped scenario loads");
+        let dir = tempfile::tempdir().unwrap();
+        let opts = BatchOptions::summary_only(dir.path());
+        batch::run_all(&runs, &opts).expect("batch runs")
+    })
+    .clone()
 }
 
 /// As [`run_scenario`], with `change` applied to every expanded run first (e.g. other solver settings).

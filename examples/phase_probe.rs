@@ -1,17 +1,21 @@
 //! Phase-adaptive solving against the throw's own chaos (issue 27, docs/performance.md).
 //!
-//! `cargo run --release --example phase_probe -- OUT_PREFIX [all] [VARIANT…]` runs E9's CI subset (every 5th mph,
-//! members 0–4 of the four scenario files: 140 runs; `all`: the full 1240) three times: the shipped
-//! settings (`integrator.phases: fixed`), `phases: adaptive`, and the chaos control (fixed, the bumper
-//! 2 mm further back: `vehicle.gap` + 2 mm, as in docs/estimate.md), or only the VARIANTs named (`fixed`,
-//! `adaptive`, `chaos`). Writes OUT_PREFIX-<variant>.csv, per run: the run id, the status, throw distance (m), head WAD (m), worst penetration vehicle / ground / self (m),
-//! separation time (s), end time (s) and (adaptive) the steps at each phase's settings. When all three
-//! CSVs exist, prints member-by-member statistics of the throw change against the fixed run (adaptive, and
-//! the chaos) and the worst penetrations.
+//! `cargo run --release --example phase_probe -- OUT_PREFIX [all] [VARIANT…]` runs E9's CI subset (every
+//! 5th mph, members 0–4 of the four scenario files: 140 runs; `all`: the full 1240) once per variant: the
+//! shipped settings with `integrator.phases: fixed`; `adaptive`; the chaos control (`chaos`: fixed, the
+//! bumper 2 mm further back: `vehicle.gap` + 2 mm, as in docs/estimate.md); and `carry=V`, adaptive with
+//! a carry phase under a closing-speed bound of V m/s (`IntegratorModel::carry_closing_mps`). Without
+//! VARIANTs: fixed, adaptive and chaos. Writes OUT_PREFIX-<variant>.csv, per run: the run id, the status,
+//! throw distance (m), head WAD (m), worst penetration vehicle / ground / self (m), separation time (s),
+//! end time (s) and the steps at each phase's settings. Then, when OUT_PREFIX-fixed.csv exists, prints for
+//! every variant on disk the member-by-member statistics of its throw change against the fixed run, its
+//! share of steps per phase, and the worst penetrations.
 
-use pedimpact::batch::RunResult;
-use pedimpact::batch::{self, BatchOptions};
+use pedimpact::batch;
+use pedimpact::model::{self, Model};
+use pedimpact::run;
 use pedimpact::scenario::{Phases, RunSpec};
+use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -36,15 +40,37 @@ fn ci_subset(run_id: &str) -> bool {
     matches!((mph, member), (Some(v), Some(m)) if v % 5 == 0 && m < 5)
 }
 
-fn run(runs: &[RunSpec], change: impl Fn(&mut RunSpec)) -> BTreeMap<String, RunResult> {
-    let mut runs = runs.to_vec();
-    runs.iter_mut().for_each(change);
-    let dir = tempfile::tempdir().unwrap();
-    let opts = BatchOptions::summary_only(dir.path());
-    batch::run_all(&runs, &opts)
-        .expect("batch runs")
-        .into_iter()
-        .map(|r| (r.run_id.clone(), r))
+/// One run's status and metrics.
+struct RunResult {
+    status: String,
+    metrics: Vec<pedimpact::core::trace::Metric>,
+}
+
+/// The runs with `change` applied to each scenario and `tune` to each compiled model (what a batch does:
+/// compile, then simulate without a log), in parallel.
+fn run(
+    runs: &[RunSpec],
+    change: impl Fn(&mut RunSpec) + Sync,
+    tune: impl Fn(&mut Model) + Sync,
+) -> BTreeMap<String, RunResult> {
+    runs.par_iter()
+        .map(|spec| {
+            let mut spec = spec.clone();
+            change(&mut spec);
+            let mut m = model::compile(&spec);
+            tune(&mut m);
+            let r = match run::simulate(&m, &mut run::NoObserver) {
+                Ok(o) => RunResult {
+                    status: format!("{:?}", o.status),
+                    metrics: o.metrics,
+                },
+                Err(e) => RunResult {
+                    status: format!("error: {e}"),
+                    metrics: vec![],
+                },
+            };
+            (spec.run_id.clone(), r)
+        })
         .collect()
 }
 
@@ -55,7 +81,7 @@ fn m(r: &RunResult, name: &str) -> f64 {
         .map_or(f64::NAN, |m| m.value)
 }
 
-const COLUMNS: [&str; 9] = [
+const COLUMNS: [&str; 10] = [
     "throw_distance_m",
     "head_wad_m",
     "max_penetration_vehicle_m",
@@ -65,6 +91,7 @@ const COLUMNS: [&str; 9] = [
     "end_time_s",
     "solver_impact_steps",
     "solver_free_steps",
+    "solver_carry_steps",
 ];
 
 fn stats(name: &str, d: &[f64]) {
@@ -95,7 +122,7 @@ fn write_csv(path: &Path, results: &BTreeMap<String, RunResult>) {
     }
     csv += "\n";
     for (id, r) in results {
-        csv += &format!("{id},{}", format!("{:?}", r.status).replace(',', ";"));
+        csv += &format!("{id},{}", r.status.replace(',', ";"));
         for c in COLUMNS {
             csv += &format!(",{}", m(r, c));
         }
@@ -126,13 +153,14 @@ fn read_csv(path: &Path) -> Option<BTreeMap<String, BTreeMap<String, f64>>> {
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let usage = "usage: phase_probe OUT_PREFIX [all] [fixed] [adaptive] [chaos]";
+    let usage = "usage: phase_probe OUT_PREFIX [all] [fixed] [adaptive] [chaos] [carry=V…]";
     let prefix = args.get(1).expect(usage).clone();
     let all = args.iter().any(|a| a == "all");
+    let is_variant = |a: &str| ["fixed", "adaptive", "chaos"].contains(&a) || carry_of(a).is_some();
     let mut variants: Vec<&str> = args[2..]
         .iter()
         .map(String::as_str)
-        .filter(|a| ["fixed", "adaptive", "chaos"].contains(a))
+        .filter(|a| is_variant(a))
         .collect();
     if variants.is_empty() {
         variants = vec!["fixed", "adaptive", "chaos"];
@@ -142,44 +170,102 @@ fn main() {
     let mut runs = batch::expand(&paths).expect("shipped scenarios load");
     runs.retain(|r| all || ci_subset(&r.run_id));
     let csv = |v: &str| PathBuf::from(format!("{prefix}-{v}.csv"));
-    for v in variants {
-        let results = match v {
-            "fixed" => run(&runs, |r| r.scenario.integrator.phases = Phases::Fixed),
-            "adaptive" => run(&runs, |r| r.scenario.integrator.phases = Phases::Adaptive),
-            _ => run(&runs, |r| {
-                r.scenario.integrator.phases = Phases::Fixed;
-                let v = r.scenario.vehicle.as_mut().expect("E9 has a vehicle");
-                v.gap.0 += 0.002;
-            }),
+    let shipped = |_: &mut Model| {};
+    for v in &variants {
+        let results = match (*v, carry_of(v)) {
+            ("fixed", _) => run(
+                &runs,
+                |r| r.scenario.integrator.phases = Phases::Fixed,
+                shipped,
+            ),
+            ("adaptive", _) => run(
+                &runs,
+                |r| r.scenario.integrator.phases = Phases::Adaptive,
+                shipped,
+            ),
+            (_, Some(bound)) => run(
+                &runs,
+                |r| r.scenario.integrator.phases = Phases::Adaptive,
+                |m| m.integrator.carry_closing_mps = Some(bound),
+            ),
+            _ => run(
+                &runs,
+                |r| {
+                    r.scenario.integrator.phases = Phases::Fixed;
+                    let v = r.scenario.vehicle.as_mut().expect("E9 has a vehicle");
+                    v.gap.0 += 0.002;
+                },
+                shipped,
+            ),
         };
         write_csv(&csv(v), &results);
     }
-    let (Some(f), Some(a), Some(c)) = (
-        read_csv(&csv("fixed")),
-        read_csv(&csv("adaptive")),
-        read_csv(&csv("chaos")),
-    ) else {
+    let Some(f) = read_csv(&csv("fixed")) else {
         return;
     };
-    let (mut d_adaptive, mut d_chaos) = (Vec::new(), Vec::new());
-    let mut steps = [0.0, 0.0];
-    for (id, fr) in &f {
-        let (Some(ar), Some(cr)) = (a.get(id), c.get(id)) else {
+    // Every variant on disk with this prefix (the ones just run and earlier ones) against the fixed run.
+    let mut names = vec!["chaos".to_string(), "adaptive".to_string()];
+    let dir = Path::new(&prefix)
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let stem = Path::new(&prefix)
+        .file_name()
+        .unwrap()
+        .to_string_lossy()
+        .to_string();
+    let mut carries: Vec<String> = std::fs::read_dir(dir)
+        .into_iter()
+        .flatten()
+        .flatten()
+        .filter_map(|e| {
+            let n = e.file_name().to_string_lossy().to_string();
+            let v = n
+                .strip_prefix(&format!("{stem}-"))?
+                .strip_suffix(".csv")?
+                .to_string();
+            carry_of(&v).map(|_| v)
+        })
+        .collect();
+    carries.sort();
+    names.extend(carries);
+    for name in &names {
+        let Some(v) = read_csv(&csv(name)) else {
             continue;
         };
-        let t = fr["throw_distance_m"];
-        d_adaptive.push(ar["throw_distance_m"] / t - 1.0);
-        d_chaos.push(cr["throw_distance_m"] / t - 1.0);
-        steps[0] += ar["solver_impact_steps"];
-        steps[1] += ar["solver_free_steps"];
+        let mut d = Vec::new();
+        let mut steps = [0.0; 3];
+        for (id, fr) in &f {
+            let Some(vr) = v.get(id) else { continue };
+            d.push(vr["throw_distance_m"] / fr["throw_distance_m"] - 1.0);
+            for (k, c) in [
+                "solver_impact_steps",
+                "solver_free_steps",
+                "solver_carry_steps",
+            ]
+            .iter()
+            .enumerate()
+            {
+                if vr[*c].is_finite() {
+                    steps[k] += vr[*c];
+                }
+            }
+        }
+        stats(name, &d);
+        let total: f64 = steps.iter().sum();
+        if total > 0.0 {
+            println!(
+                "{name}: steps at the impact / free / carry settings: {:.1} / {:.1} / {:.1} %",
+                100.0 * steps[0] / total,
+                100.0 * steps[1] / total,
+                100.0 * steps[2] / total
+            );
+        }
     }
-    stats("adaptive", &d_adaptive);
-    stats("chaos (bumper 2 mm back)", &d_chaos);
-    println!(
-        "adaptive: {:.1} % of the steps at the free settings",
-        100.0 * steps[1] / (steps[0] + steps[1])
-    );
-    for (name, v) in [("fixed", &f), ("adaptive", &a), ("chaos", &c)] {
+    for name in std::iter::once("fixed".to_string()).chain(names) {
+        let Some(v) = read_csv(&csv(&name)) else {
+            continue;
+        };
         let worst = |col: &str| v.values().map(|r| r[col]).fold(0.0, f64::max);
         let over = |col: &str, lim: f64| v.values().filter(|r| r[col] > lim).count();
         println!(
@@ -191,4 +277,9 @@ fn main() {
             over("max_penetration_self_m", 0.005),
         );
     }
+}
+
+/// The bound of a `carry=V` variant (V in m/s).
+fn carry_of(variant: &str) -> Option<f64> {
+    variant.strip_prefix("carry=")?.parse().ok()
 }

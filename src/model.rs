@@ -74,6 +74,11 @@ pub struct IntegratorModel {
     /// step's impulses). Off, as rapier's default; not a scenario field: `examples/equal_accuracy.rs` sets
     /// it to measure what it buys (docs/performance.md).
     pub warmstart_joints: bool,
+    /// The carry phase's closing-speed bound, m/s (`src/run/phases.rs`): with `Some(v)`, a run in contact
+    /// with the vehicle whose near bodies all close on it slower than `v` runs at the free phase's
+    /// settings. None (the default): no carry phase. Not a scenario field: `examples/phase_probe.rs` sets
+    /// it to measure what it buys (docs/performance.md).
+    pub carry_closing_mps: Option<f64>,
 }
 
 /// What the log records (the scenario's `record:` block).
@@ -171,6 +176,7 @@ pub fn compile(run: &RunSpec) -> Model {
             contact_recycling: i.contact_recycling,
             phases: i.phases,
             warmstart_joints: false,
+            carry_closing_mps: None,
         },
         record: RecordModel {
             pose_every_n_steps: s.record.pose_every,

@@ -204,3 +204,35 @@ fn a_second_approach_brings_the_impact_settings_back_before_the_second_contact()
         "the return is a second approach, not the first impact's tail: {sw:?}"
     );
 }
+
+/// The carry phase (a probe, off by default: `IntegratorModel::carry_closing_mps`, measured and not
+/// adopted in docs/performance.md): set, a rear strike enters it while the dummy lies on the car, its
+/// switches are `solver_phase` events and the three step counts add up to the run's steps; unset, the run
+/// has no carry steps and no such metric.
+#[test]
+fn the_carry_probe_counts_its_steps_and_is_off_by_default() {
+    let r = member("e9-s1__speed=30mph__m00");
+    let mut m = model::compile(&r);
+    assert_eq!(m.integrator.carry_closing_mps, None, "off by default");
+    let shipped = run::simulate(&m, &mut run::NoObserver).expect("runs");
+    assert!(shipped
+        .metrics
+        .iter()
+        .all(|x| x.name != "solver_carry_steps"));
+    m.integrator.carry_closing_mps = Some(4.0);
+    let o = run::simulate(&m, &mut run::NoObserver).expect("runs");
+    let carry = metric(&o, "solver_carry_steps");
+    let entries = o
+        .events
+        .iter()
+        .filter(|e| e.kind == "solver_phase" && e.detail.starts_with("carry settings"))
+        .count();
+    assert!(
+        carry > 0.0 && entries > 0,
+        "{carry} carry steps, {entries} entries"
+    );
+    assert_eq!(
+        metric(&o, "solver_impact_steps") + metric(&o, "solver_free_steps") + carry,
+        o.steps as f64
+    );
+}

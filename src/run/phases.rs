@@ -26,6 +26,12 @@
 //! - A second approach (the car catching up with a pedestrian that landed in its path, a run-over) brings
 //!   the impact settings back by the same test.
 //!
+//! - The carry phase, a probe (off unless `IntegratorModel::carry_closing_mps` is set; measured and not
+//!   adopted, docs/performance.md "The carry on the hood"): in the impact phase, or on entering it from
+//!   the free phase, a run whose bodies within the exit margin all have a closing-speed bound `v_i` at or
+//!   below the bound runs at the free settings; it goes back to the impact's when one exceeds
+//!   [`CARRY_HYSTERESIS`] times the bound, and to the free phase by the free phase's test.
+//!
 //! Every switch is an event `solver_phase` (time: the end of the step after which it takes effect; body:
 //! the pedestrian body nearest the vehicle; detail: the settings and the gap).
 
@@ -43,9 +49,17 @@ pub use crate::run_state::{SolverSettings, FREE_PGS_ITERATIONS, FREE_PREDICTION_
 pub enum SolverPhase {
     /// The scenario's `integrator` block.
     Impact,
+    /// The free phase's settings while the vehicle is in contact or near but every near body closes on it
+    /// slowly (only with `IntegratorModel::carry_closing_mps`; see [`CARRY_HYSTERESIS`]).
+    Carry,
     /// The free phase's ([`SolverSettings::free`]).
     Free,
 }
+
+/// The carry phase is left for the impact's settings when a near body's closing-speed bound exceeds this
+/// multiple of the bound it was entered under (so that a body hovering at the bound does not switch
+/// every step).
+pub const CARRY_HYSTERESIS: f64 = 1.5;
 
 /// A switch of the solver's phase after a step: the next step's settings, to apply to the world's
 /// integration parameters before it, and the `solver_phase` event.
@@ -61,8 +75,10 @@ pub struct PhaseSwitch {
     pub phase: SolverPhase,
     vehicle: u32,
     dt_s: f64,
-    /// Steps run in each phase so far (impact, free).
-    pub steps: [u64; 2],
+    /// The carry phase's closing-speed bound, m/s (None: no carry phase).
+    carry_closing_mps: Option<f64>,
+    /// Steps run in each phase so far (impact, free, carry).
+    pub steps: [u64; 3],
 }
 
 /// The nearest pedestrian body to the vehicle and how each body stands against the margins.
@@ -73,6 +89,10 @@ struct Proximity {
     beyond_exit: bool,
     nearest_body: u32,
     nearest_gap_m: f64,
+    /// The largest closing-speed bound of a body within the exit margin, m/s (0 when none is), and that
+    /// body.
+    near_closing_mps: f64,
+    fastest_near_body: u32,
 }
 
 impl PhaseSwitch {
@@ -89,7 +109,8 @@ impl PhaseSwitch {
             phase: SolverPhase::Impact,
             vehicle,
             dt_s: model.integrator.dt_s,
-            steps: [0, 0],
+            carry_closing_mps: model.integrator.carry_closing_mps,
+            steps: [0, 0, 0],
         })
     }
 
@@ -104,7 +125,11 @@ impl PhaseSwitch {
             contacts,
             ..
         } = *view;
-        self.steps[(self.phase == SolverPhase::Free) as usize] += 1;
+        self.steps[match self.phase {
+            SolverPhase::Impact => 0,
+            SolverPhase::Free => 1,
+            SolverPhase::Carry => 2,
+        }] += 1;
         if !impacted {
             return None;
         }
@@ -113,16 +138,44 @@ impl PhaseSwitch {
                 .is_some_and(|b| world.pedestrian.contains(&b))
         });
         let p = self.proximity(world, states);
+        let slow = |factor: f64| {
+            self.carry_closing_mps
+                .is_some_and(|v| p.near_closing_mps <= factor * v)
+        };
         let next = match self.phase {
-            SolverPhase::Impact if !touching && p.beyond_exit => SolverPhase::Free,
-            SolverPhase::Free if touching || p.within_entry => SolverPhase::Impact,
+            SolverPhase::Impact | SolverPhase::Carry if !touching && p.beyond_exit => {
+                SolverPhase::Free
+            }
+            SolverPhase::Impact if slow(1.0) => SolverPhase::Carry,
+            SolverPhase::Carry if !slow(CARRY_HYSTERESIS) => SolverPhase::Impact,
+            SolverPhase::Free if touching || p.within_entry => {
+                if slow(1.0) {
+                    SolverPhase::Carry
+                } else {
+                    SolverPhase::Impact
+                }
+            }
             keep => keep,
         };
         if next == self.phase {
             return None;
         }
-        self.phase = next;
+        let from = std::mem::replace(&mut self.phase, next);
         let (settings, why) = match next {
+            SolverPhase::Impact if from == SolverPhase::Carry => (
+                self.impact,
+                format!(
+                    "body {} closes on the vehicle at up to {:.2} m/s",
+                    p.fastest_near_body, p.near_closing_mps
+                ),
+            ),
+            SolverPhase::Carry => (
+                self.free,
+                format!(
+                    "in contact or near, every near body closing at {:.2} m/s or less (body {})",
+                    p.near_closing_mps, p.fastest_near_body
+                ),
+            ),
             SolverPhase::Impact => (
                 self.impact,
                 if touching {
@@ -146,6 +199,7 @@ impl PhaseSwitch {
         };
         let name = match next {
             SolverPhase::Impact => "impact",
+            SolverPhase::Carry => "carry",
             SolverPhase::Free => "free",
         };
         let event = Event {
@@ -167,6 +221,9 @@ impl PhaseSwitch {
         let mut m = Vec::new();
         m.put("solver_impact_steps", self.steps[0] as f64);
         m.put("solver_free_steps", self.steps[1] as f64);
+        if self.carry_closing_mps.is_some() {
+            m.put("solver_carry_steps", self.steps[2] as f64);
+        }
         m
     }
 
@@ -180,6 +237,8 @@ impl PhaseSwitch {
             beyond_exit: true,
             nearest_body: world.pedestrian[0],
             nearest_gap_m: f64::INFINITY,
+            near_closing_mps: 0.0,
+            fastest_near_body: world.pedestrian[0],
         };
         for &b in &world.pedestrian {
             let a = body_aabb(world, b);
@@ -193,6 +252,10 @@ impl PhaseSwitch {
             }
             if gap <= 2.0 * d + travel {
                 p.beyond_exit = false;
+                if closing > p.near_closing_mps {
+                    p.near_closing_mps = closing;
+                    p.fastest_near_body = b;
+                }
             }
             if gap < p.nearest_gap_m {
                 p.nearest_gap_m = gap;

@@ -138,11 +138,37 @@ impl PhaseSwitch {
                 .is_some_and(|b| world.pedestrian.contains(&b))
         });
         let p = self.proximity(world, states);
+        let next = self.next_phase(touching, &p);
+        if next == self.phase {
+            return None;
+        }
+        let from = std::mem::replace(&mut self.phase, next);
+        let (settings, why) = self.why(from, next, touching, &p);
+        let name = match next {
+            SolverPhase::Impact => "impact",
+            SolverPhase::Carry => "carry",
+            SolverPhase::Free => "free",
+        };
+        let event = Event {
+            kind: "solver_phase".into(),
+            time_s,
+            body: p.nearest_body,
+            position_world_m: states[p.nearest_body as usize].pose.translation_m,
+            detail: format!(
+                "{name} settings from the next step ({}): {why}",
+                settings.describe()
+            ),
+        };
+        Some(PhaseChange { settings, event })
+    }
+
+    /// The next step's phase after this step (`touching`: a vehicle–pedestrian contact point exists).
+    fn next_phase(&self, touching: bool, p: &Proximity) -> SolverPhase {
         let slow = |factor: f64| {
             self.carry_closing_mps
                 .is_some_and(|v| p.near_closing_mps <= factor * v)
         };
-        let next = match self.phase {
+        match self.phase {
             SolverPhase::Impact | SolverPhase::Carry if !touching && p.beyond_exit => {
                 SolverPhase::Free
             }
@@ -156,12 +182,18 @@ impl PhaseSwitch {
                 }
             }
             keep => keep,
-        };
-        if next == self.phase {
-            return None;
         }
-        let from = std::mem::replace(&mut self.phase, next);
-        let (settings, why) = match next {
+    }
+
+    /// The settings of a switch `from` → `next` and why it happens, for its event.
+    fn why(
+        &self,
+        from: SolverPhase,
+        next: SolverPhase,
+        touching: bool,
+        p: &Proximity,
+    ) -> (SolverSettings, String) {
+        match next {
             SolverPhase::Impact if from == SolverPhase::Carry => (
                 self.impact,
                 format!(
@@ -196,26 +228,11 @@ impl PhaseSwitch {
                     p.nearest_gap_m * 1e3
                 ),
             ),
-        };
-        let name = match next {
-            SolverPhase::Impact => "impact",
-            SolverPhase::Carry => "carry",
-            SolverPhase::Free => "free",
-        };
-        let event = Event {
-            kind: "solver_phase".into(),
-            time_s,
-            body: p.nearest_body,
-            position_world_m: states[p.nearest_body as usize].pose.translation_m,
-            detail: format!(
-                "{name} settings from the next step ({}): {why}",
-                settings.describe()
-            ),
-        };
-        Some(PhaseChange { settings, event })
+        }
     }
 
-    /// `solver_impact_steps`, `solver_free_steps`: the steps run at each phase's settings.
+    /// `solver_impact_steps`, `solver_free_steps` (and `solver_carry_steps` when the carry probe is set):
+    /// the steps run at each phase's settings.
     pub fn metrics(&self) -> Vec<crate::core::trace::Metric> {
         use crate::core::trace::PutMetric;
         let mut m = Vec::new();

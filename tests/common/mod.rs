@@ -14,7 +14,11 @@ pub use pedimpact::units::{MPH, STANDARD_GRAVITY_MPS2 as G};
 
 /// Runs every run of `scenarios/paper/<file>` (no logs) and asserts each came to rest.
 pub fn run_scenario(file: &str) -> Vec<RunResult> {
-    let results = shipped(&format!("scenarios/paper/{file}"));
+    all_at_rest(shipped(&format!("scenarios/paper/{file}")))
+}
+
+/// The results, after asserting that every run came to rest.
+fn all_at_rest(results: Vec<RunResult>) -> Vec<RunResult> {
     for r in &results {
         assert_eq!(
             r.status, "rest",
@@ -61,15 +65,7 @@ pub fn run_scenario_with(
     runs.iter_mut().for_each(change);
     let dir = tempfile::tempdir().unwrap();
     let opts = BatchOptions::summary_only(dir.path());
-    let results = batch::run_all(&runs, &opts).unwrap();
-    for r in &results {
-        assert_eq!(
-            r.status, "rest",
-            "{} ended {} {}",
-            r.run_id, r.status, r.detail
-        );
-    }
-    results
+    all_at_rest(batch::run_all(&runs, &opts).unwrap())
 }
 
 /// The median: the middle value of the sorted values, or the mean of the middle two (NaN for none). Sorted

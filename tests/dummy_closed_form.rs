@@ -86,7 +86,7 @@ fn e2_dummy_deceleration_within_0_7_percent() {
 }
 
 /// E3–E7 of the 17 launches against their closed forms, %.
-#[derive(Clone, Copy, Debug)]
+#[derive(Debug)]
 struct Launches {
     /// Worst airborne-time and airborne-distance errors (E3, E4).
     e3_worst: f64,
@@ -98,10 +98,9 @@ struct Launches {
     e7_worst: f64,
 }
 
-/// E3–E7 from one batch of the shipped file, run once for the tests that read it.
+/// E3–E7 of the shipped file (its runs are shared by the tests that read it: `common::shipped`).
 fn e3_e7() -> Launches {
-    static E3_E7: std::sync::OnceLock<Launches> = std::sync::OnceLock::new();
-    *E3_E7.get_or_init(|| e3_e7_of(&run_scenario("e3-e7-launch-angle-dummy.yaml")))
+    e3_e7_of(&run_scenario("e3-e7-launch-angle-dummy.yaml"))
 }
 
 fn e3_e7_of(results: &[RunResult]) -> Launches {

@@ -43,14 +43,18 @@ pub fn shipped(rel: &str) -> Vec<RunResult> {
         .entry(rel.to_string())
         .or_default()
         .clone();
-    cell.get_or_init(|| {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(rel);
-        let runs = batch::expand(&[path]).expect("shipped scenario loads");
-        let dir = tempfile::tempdir().unwrap();
-        let opts = BatchOptions::summary_only(dir.path());
-        batch::run_all(&runs, &opts).expect("batch runs")
-    })
-    .clone()
+    cell.get_or_init(|| run_file(rel, |_| {})).clone()
+}
+
+/// Every run of the shipped file `rel` (relative to the repository), with `change` applied to each
+/// expanded run first, run without logs into a temporary batch folder.
+fn run_file(rel: &str, change: impl Fn(&mut pedimpact::scenario::RunSpec)) -> Vec<RunResult> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(rel);
+    let mut runs = batch::expand(&[path]).expect("shipped scenario loads");
+    runs.iter_mut().for_each(change);
+    let dir = tempfile::tempdir().unwrap();
+    let opts = BatchOptions::summary_only(dir.path());
+    batch::run_all(&runs, &opts).expect("batch runs")
 }
 
 /// As [`run_scenario`], with `change` applied to every expanded run first (e.g. other solver settings).
@@ -58,14 +62,7 @@ pub fn run_scenario_with(
     file: &str,
     change: impl Fn(&mut pedimpact::scenario::RunSpec),
 ) -> Vec<RunResult> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("scenarios/paper")
-        .join(file);
-    let mut runs = batch::expand(&[path]).expect("shipped scenario loads");
-    runs.iter_mut().for_each(change);
-    let dir = tempfile::tempdir().unwrap();
-    let opts = BatchOptions::summary_only(dir.path());
-    all_at_rest(batch::run_all(&runs, &opts).unwrap())
+    all_at_rest(run_file(&format!("scenarios/paper/{file}"), change))
 }
 
 /// The median: the middle value of the sorted values, or the mean of the middle two (NaN for none). Sorted
